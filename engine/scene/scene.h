@@ -1,0 +1,96 @@
+#pragma once
+// The scene as the renderers see it: meshes, materials, objects placed by model transforms (note §2.3.1),
+// cameras, directional lights (§5.2) and an ambient term. Both backends consume exactly this.
+// Loaders: scene/scene_json.h (rtr's JSON), scene/gltf_import.h (glTF 2.0), scene/load.h picks by extension.
+#include "gfx/pipeline_desc.h"
+#include "gfx/vertex.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rtr::scene {
+
+struct Mesh {
+  std::string name;
+  std::vector<gfx::Vertex> vertices;
+  std::vector<uint32_t> indices; // empty: non-indexed, vertices taken in order
+  gfx::PrimitiveTopology topology = gfx::PrimitiveTopology::TriangleList;
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // model-space AABB of the vertices
+};
+
+// Where the shading equation is evaluated (note §2.3.2, §5.5.1).
+enum class ShadingFrequency : uint8_t {
+  Flat,    // per primitive: the geometry shader shades once per triangle with its face normal
+  Gouraud, // per vertex: the vertex shader shades, the rasterizer interpolates the colour
+  Phong,   // per pixel: the normal is interpolated and the pixel shader shades (default)
+  Count
+};
+
+// glTF's alpha modes (note §5.7): opaque, cutout by threshold (discard), or blended with "over".
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend, Count };
+
+struct Material {
+  std::string name;
+  // Built-in effect name ("lit", "unlit") or an effect file path (resolved, absolute). Effects carry the
+  // shaders and the pipeline state; the material's alpha mode and doubleSided adjust blend and cull.
+  std::string effect = "lit";
+  glm::vec4 baseColor{0.8f, 0.8f, 0.8f, 1.0f}; // c_diff (linear RGB) and alpha
+  glm::vec3 specular{0.04f};                   // c_spec (linear RGB)
+  float shininess = 32.0f;                     // m in (m+8)/(8π) cos^m θ_h
+  glm::vec3 emissive{0.0f};                    // added to L_o
+  ShadingFrequency shading = ShadingFrequency::Phong;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f; // AlphaMode::Mask: fragments with alpha < cutoff are discarded
+  bool doubleSided = false; // false: back faces culled
+  bool unlit = false;       // KHR_materials_unlit: L_o = base colour
+};
+
+struct Object {
+  std::string name;
+  int mesh = -1;     // index into Scene::meshes
+  int material = -1; // index into Scene::materials
+  // Model transform(s) to world. More than one: the mesh is drawn instanced (note §3.4), one draw call.
+  std::vector<glm::mat4> transforms{glm::mat4(1.0f)};
+};
+
+enum class ProjectionType : uint8_t { Perspective, Orthographic };
+
+struct Camera {
+  std::string name;
+  ProjectionType projection = ProjectionType::Perspective;
+  float yfov = 0.785398163f;           // perspective: vertical field of view, radians
+  std::optional<float> aspect;         // perspective: width/height; absent = the target's
+  float znear = 0.1f;                  // both: distance to the near plane (> 0 for perspective)
+  float zfar = 100.0f;                 // both: distance to the far plane
+  // orthographic: view volume in camera space (x: left..right, y: bottom..top). glTF's xmag/ymag
+  // become -xmag..xmag, -ymag..ymag.
+  float left = -1.0f, right = 1.0f, bottom = -1.0f, top = 1.0f;
+  glm::mat4 cameraToWorld{1.0f}; // camera looks down its -Z, +Y up (right-handed)
+};
+
+struct DirectionalLight {
+  std::string name;
+  glm::vec3 toLight{0.0f, 1.0f, 0.0f}; // l: unit vector pointing TOWARD the light (note §5.2)
+  glm::vec3 irradiance{1.0f};          // E_L, linear RGB, measured perpendicular to l
+};
+
+struct Scene {
+  std::filesystem::path source; // the file it came from (for messages)
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Object> objects;
+  std::vector<Camera> cameras;
+  std::vector<DirectionalLight> lights;
+  glm::vec3 ambient{0.03f};            // ambient term: L_o += ambient ⊗ c_diff
+  std::optional<glm::vec4> clearColor; // linear RGBA; absent = the command's --clear or its default
+  std::vector<std::string> warnings;   // non-fatal notes from loading (e.g. textures not yet supported)
+};
+
+} // namespace rtr::scene

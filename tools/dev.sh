@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# rtr developer entry point.
+#   tools/dev.sh demo   install what is missing, build (Release), render the default scene to out/default.png
+#   tools/dev.sh test   the same set-up, then the whole test suite through ctest
+#   tools/dev.sh build  set-up and build only
+# Each step skips what is already done: packages already installed, an existing build tree, an
+# up-to-date build (ninja's own no-op).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build="$root/build"
+cd "$root"
+
+say() { printf 'dev.sh: %s\n' "$*"; }
+
+# --- packages -------------------------------------------------------------------------------
+ensure_packages() {
+  local wanted missing=()
+  wanted=$(grep -vE '^\s*(#|$)' "$root/tools/debian-packages.txt")
+  for p in $wanted; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    say "packages: all $(echo "$wanted" | wc -w) present"
+    return
+  fi
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { say "need root or sudo to install: ${missing[*]}"; exit 1; }
+    sudo="sudo"
+  fi
+  say "installing ${missing[*]}"
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+# --- environment ----------------------------------------------------------------------------
+# The Vulkan loader and Mesa complain on stderr when XDG_RUNTIME_DIR is unset; give them a private one.
+ensure_runtime_dir() {
+  if [ -z "${XDG_RUNTIME_DIR:-}" ] || [ ! -d "${XDG_RUNTIME_DIR}" ]; then
+    export XDG_RUNTIME_DIR="${TMPDIR:-/tmp}/rtr-runtime-$(id -u)"
+  fi
+  mkdir -p "$XDG_RUNTIME_DIR"
+  chmod 700 "$XDG_RUNTIME_DIR"
+}
+
+# --- build ----------------------------------------------------------------------------------
+ensure_build() {
+  if [ ! -f "$build/build.ninja" ]; then
+    say "configuring (Release) in build/"
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  fi
+  say "building"
+  cmake --build "$build" --parallel "$(nproc)"
+}
+
+setup() {
+  ensure_packages
+  ensure_runtime_dir
+  ensure_build
+}
+
+cmd=${1:-help}
+shift || true
+case "$cmd" in
+  demo)
+    setup
+    mkdir -p "$root/out"
+    start=$(date +%s.%N)
+    "$build/rtr" render "$root/assets/scenes/default.json" -o "$root/out/default.png" --verbose "$@"
+    end=$(date +%s.%N)
+    say "wrote $root/out/default.png in $(awk "BEGIN{printf \"%.2f\", $end-$start}") s"
+    ;;
+  test)
+    setup
+    # Tests always run with validation on; each test asserts zero validation messages itself.
+    ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" "$@"
+    ;;
+  build)
+    setup
+    ;;
+  *)
+    echo "usage: tools/dev.sh demo|test|build" >&2
+    exit 2
+    ;;
+esac
