@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+# -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
 
 # Debian packages, found once (third_party/ holds only this glue).
 include(third_party/dependencies.cmake)

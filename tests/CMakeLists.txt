@@ -32,3 +32,8 @@ rtr_add_test_folder(scene rtr_scene)
 rtr_add_test_folder(vk rtr_vk)
 rtr_add_test_folder(scenes rtr_render rtr_scene)
 rtr_add_test_folder(cli rtr_core)
+
+# The CLI tests run the built rtr binary.
+if(TARGET rtr_cli_tests)
+  add_dependencies(rtr_cli_tests rtr)
+endif()

@@ -2,6 +2,7 @@
 // A CPU-side RGBA image: what a backend reads back and what image files become.
 // Rows are stored top row first (Vulkan's framebuffer row 0 is the top of the picture).
 // Limits: always 4 channels; 8-bit (sRGB- or linear-encoded, as the target stored it) or 32-bit float.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

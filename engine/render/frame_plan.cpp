@@ -1,0 +1,120 @@
+#include "render/frame_plan.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <numeric>
+
+namespace rtr::render {
+namespace {
+
+GpuObject objectRecord(const glm::mat4& model, const scene::Material& m) {
+  GpuObject o{};
+  o.model = model;
+  // Normals transform by the inverse transpose of the upper 3x3 (note §4.1.7).
+  o.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))));
+  o.baseColor = m.baseColor;
+  o.specular = glm::vec4(m.specular, m.shininess);
+  o.emissive = glm::vec4(m.emissive, m.alphaCutoff);
+  uint32_t flags = 0;
+  if (m.unlit || m.effect == "unlit") flags |= kFlagUnlit;
+  if (m.alphaMode == scene::AlphaMode::Mask) flags |= kFlagAlphaMask;
+  if (m.doubleSided) flags |= kFlagDoubleSided;
+  o.flags[0] = flags;
+  return o;
+}
+
+std::string effectFor(const scene::Material& m) {
+  const bool builtin = m.effect == "lit" || m.effect == "unlit";
+  if (builtin) return m.shading == scene::ShadingFrequency::Flat ? "lit-flat" : "lit";
+  return m.effect;
+}
+
+} // namespace
+
+scene::DirectionalLight defaultLight() {
+  scene::DirectionalLight l;
+  l.name = "default";
+  l.toLight = glm::normalize(glm::vec3(0.4f, 1.0f, 0.6f));
+  l.irradiance = glm::vec3(3.14159265f);
+  return l;
+}
+
+Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& options, EffectStateFn effectState,
+                            void* user) {
+  FramePlan plan;
+  const float aspect = float(options.width) / float(options.height);
+  auto cam = setupCamera(scene, options.camera, aspect);
+  if (!cam) return cam.error();
+  plan.camera = *cam;
+  plan.clear = options.clear ? *options.clear : scene.clearColor.value_or(glm::vec4(0.02f, 0.02f, 0.025f, 1.0f));
+
+  std::vector<scene::DirectionalLight> lights = scene.lights;
+  if (lights.empty()) lights.push_back(defaultLight());
+  for (const auto& l : lights) plan.lights.push_back({glm::vec4(glm::normalize(l.toLight), 0.0f), glm::vec4(l.irradiance, 0.0f)});
+
+  plan.frame.view = plan.camera.view;
+  plan.frame.proj = plan.camera.proj;
+  plan.frame.viewProj = plan.camera.proj * plan.camera.view;
+  plan.frame.eye = plan.camera.eye;
+  plan.frame.ambient = glm::vec4(scene.ambient, 0.0f);
+  plan.frame.counts[0] = uint32_t(plan.lights.size());
+
+  struct Blended {
+    PlannedDraw draw;
+    float depth;
+  };
+  std::vector<Blended> blended;
+  const scene::Material fallback;
+  for (const auto& object : scene.objects) {
+    if (object.mesh < 0 || object.mesh >= int(scene.meshes.size()))
+      return makeError("object '" + object.name + "' names mesh " + std::to_string(object.mesh) + ", which does not exist");
+    const scene::Material& m =
+        object.material >= 0 && object.material < int(scene.materials.size()) ? scene.materials[object.material] : fallback;
+    PlannedDraw d;
+    d.mesh = object.mesh;
+    d.effect = effectFor(m);
+    d.shadingFrequency = int(m.shading);
+    auto state = effectState(user, d.effect);
+    if (!state) return state.error();
+    d.desc = *state;
+    d.desc.inputAssembly.topology = scene.meshes[object.mesh].topology;
+    if (m.doubleSided) d.desc.raster.cull = gfx::CullMode::None;
+    if (m.alphaMode == scene::AlphaMode::Blend) {
+      d.desc.blend.targets[0] = gfx::blendOver();
+      d.desc.depthStencil.depthWrite = false; // blended surfaces are tested against, never hide, what follows
+    }
+    d.desc.multisample.samples = uint8_t(options.samples);
+    d.desc.targets.colorCount = 1;
+    d.desc.targets.color[0] = options.format;
+    if (d.desc.targets.depth == gfx::DepthFormat::None)
+      d.desc.targets.depth = d.desc.depthStencil.stencilTest ? gfx::DepthFormat::D32_SFLOAT_S8_UINT : gfx::DepthFormat::D32_SFLOAT;
+
+    const auto& mesh = scene.meshes[object.mesh];
+    const glm::vec3 localCenter = 0.5f * (mesh.boundsMin + mesh.boundsMax);
+    const bool splitInstances = options.drawPerObject || m.alphaMode == scene::AlphaMode::Blend;
+    d.firstInstance = uint32_t(plan.objects.size());
+    d.instanceCount = uint32_t(object.transforms.size());
+    for (size_t i = 0; i < object.transforms.size(); ++i) {
+      const glm::mat4& model = object.transforms[i];
+      plan.objects.push_back(objectRecord(model, m));
+      if (!splitInstances) continue;
+      PlannedDraw one = d;
+      one.firstInstance = uint32_t(plan.objects.size() - 1);
+      one.instanceCount = 1;
+      if (m.alphaMode == scene::AlphaMode::Blend) {
+        const glm::vec4 viewPos = plan.camera.view * model * glm::vec4(localCenter, 1.0f);
+        blended.push_back({one, viewPos.z}); // view space looks down -Z: smaller z is farther
+      } else {
+        plan.draws.push_back(one);
+      }
+    }
+    if (!splitInstances && d.instanceCount > 0) plan.draws.push_back(d);
+  }
+  std::stable_sort(blended.begin(), blended.end(), [](const Blended& a, const Blended& b) { return a.depth < b.depth; });
+  for (const auto& b : blended) plan.draws.push_back(b.draw);
+  return plan;
+}
+
+} // namespace rtr::render

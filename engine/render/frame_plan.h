@@ -1,0 +1,46 @@
+#pragma once
+// What a frame draws, decided once and shared by both backends: per-instance object records (model and
+// normal matrices, material constants), the lights, and an ordered list of draws, each naming its effect,
+// shading frequency and final PipelineDesc. Order follows the note's merger rule (§2.4.4): opaque and
+// masked objects first, then blended ones back to front (sorted per instance by view depth of the
+// instance's bounds centre).
+#include "core/result.h"
+#include "render/camera_setup.h"
+#include "render/gpu_layout.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace rtr::render {
+
+struct PlannedDraw {
+  int mesh = -1;
+  std::string effect; // built-in effect name ("lit", "lit-flat") or an effect file path
+  int shadingFrequency = 2; // specialization constant 0: 0 flat, 1 Gouraud, 2 Phong
+  gfx::PipelineDesc desc;   // the effect's state with alpha mode, sidedness, samples and formats applied
+  uint32_t firstInstance = 0; // index of the first object record
+  uint32_t instanceCount = 1;
+};
+
+struct FramePlan {
+  CameraSetup camera;
+  GpuFrame frame{};
+  std::vector<GpuLight> lights;
+  std::vector<GpuObject> objects;
+  std::vector<PlannedDraw> draws;
+  glm::vec4 clear{0.0f};
+};
+
+// Effect state lookup: the renderer supplies the base state of an effect by name/path.
+using EffectStateFn = Result<gfx::PipelineDesc> (*)(void* user, const std::string& effect);
+
+Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& options, EffectStateFn effectState,
+                            void* user);
+
+// The light used when a scene has none: from above, front-right; E_L = π so a white Lambertian surface
+// facing it has radiance 1 (L = c_diff/π · E_L cos θ_i).
+scene::DirectionalLight defaultLight();
+
+} // namespace rtr::render

@@ -1,0 +1,21 @@
+#include "render/renderer.h"
+
+#include "render/vulkan_renderer.h"
+
+namespace rtr::render {
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
+  if (options.backend == Backend::Cpu)
+    return makeError("--backend cpu: the CPU reference backend is not built yet (issue #3); use --backend vulkan");
+  return createVulkanRenderer(options);
+}
+
+Result<Image> Renderer::render(const scene::Scene& scene, const FrameOptions& frame) {
+  auto recorded = record(scene, frame);
+  if (!recorded) return recorded.error();
+  auto submitted = (*recorded)->submit();
+  if (!submitted) return submitted.error();
+  return (*recorded)->readback();
+}
+
+} // namespace rtr::render

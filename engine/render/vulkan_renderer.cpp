@@ -1,0 +1,284 @@
+// The Vulkan backend: a FramePlan becomes buffers, a descriptor set, pipelines from the cache and one
+// pre-recorded command buffer (dynamic rendering into an OffscreenTarget), plus a second command buffer
+// for the readback copy. Thin by design: every policy (what to draw, in which order, with which state)
+// was decided by planFrame(); this file only maps it onto Vulkan objects.
+#include "render/vulkan_renderer.h"
+
+#include "render/effect_library.h"
+#include "render/frame_plan.h"
+#include "vk/check.h"
+#include "vk/offscreen.h"
+#include "vk/pipeline.h"
+
+#include <cstring>
+#include <map>
+
+namespace rtr::render {
+namespace {
+
+struct PipelineKey {
+  std::string effect;
+  int frequency;
+  gfx::PipelineDesc desc;
+  bool operator<(const PipelineKey& o) const {
+    if (effect != o.effect) return effect < o.effect;
+    if (frequency != o.frequency) return frequency < o.frequency;
+    return std::memcmp(&desc, &o.desc, sizeof desc) < 0; // no padding: bytewise order is well defined
+  }
+};
+
+struct MeshBuffers {
+  vk::UniqueBuffer vertices, indices;
+  uint32_t vertexCount = 0, indexCount = 0;
+};
+
+class VulkanFrame final : public RecordedFrame {
+public:
+  explicit VulkanFrame(const vk::Context& ctx) : ctx_(ctx) {}
+  Result<void> submit() override { return run(renderCmd_.get()); }
+  Result<Image> readback() override {
+    auto r = run(readbackCmd_.get());
+    if (!r) return r.error();
+    return target_.readback();
+  }
+
+  vk::OffscreenTarget target_;
+  std::vector<MeshBuffers> meshes_;
+  vk::UniqueBuffer frameUbo_, lightSsbo_, objectSsbo_;
+  vk::UniqueDescriptorPool pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  vk::UniqueCommandBuffer renderCmd_, readbackCmd_;
+  vk::UniqueFence fence_;
+
+private:
+  Result<void> run(VkCommandBuffer cmd) {
+    VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cbi.commandBuffer = cmd;
+    VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    si.commandBufferInfoCount = 1;
+    si.pCommandBufferInfos = &cbi;
+    RTR_VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, fence_.get()));
+    RTR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_.get(), VK_TRUE, UINT64_MAX));
+    RTR_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_.get()));
+    return {};
+  }
+  const vk::Context& ctx_;
+};
+
+class VulkanRenderer final : public Renderer {
+public:
+  static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
+  const DeviceInfo& device() const override { return info_; }
+  std::vector<std::string> validationMessages() const override { return ctx_->messages(); }
+  Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene, const FrameOptions& frame) override;
+
+private:
+  Result<VkPipeline> pipeline(const PlannedDraw& draw);
+  static Result<gfx::PipelineDesc> effectState(void* self, const std::string& effect);
+  void uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const;
+  void bindResources(VulkanFrame& f, const FramePlan& plan) const;
+
+  std::unique_ptr<vk::Context> ctx_;
+  DeviceInfo info_;
+  vk::UniqueDescriptorSetLayout setLayout_;
+  vk::UniquePipelineLayout pipelineLayout_;
+  EffectLibrary effects_;
+  std::map<PipelineKey, vk::UniquePipeline> pipelines_;
+};
+
+Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& options) {
+  auto ctx = vk::Context::create({options.device, options.validate, {}, {}});
+  if (!ctx) return ctx.error();
+  auto r = std::make_unique<VulkanRenderer>();
+  r->ctx_ = std::move(*ctx);
+  const auto& props = r->ctx_->properties();
+  r->info_.deviceName = props.deviceName;
+  r->info_.driverName = r->ctx_->driverProperties().driverName;
+  r->info_.driverInfo = r->ctx_->driverProperties().driverInfo;
+  r->info_.apiVersion = std::to_string(VK_API_VERSION_MAJOR(props.apiVersion)) + "." +
+                        std::to_string(VK_API_VERSION_MINOR(props.apiVersion)) + "." +
+                        std::to_string(VK_API_VERSION_PATCH(props.apiVersion));
+  r->info_.maxImageDimension2D = int(props.limits.maxImageDimension2D);
+  r->info_.sampleCounts = r->ctx_->framebufferSampleCounts();
+
+  // One layout for every effect: the engine interface of shaders/lib/interface.glsl.
+  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  VkDescriptorSetLayoutBinding bindings[] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+  };
+  VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dci.bindingCount = 3;
+  dci.pBindings = bindings;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  RTR_VK_CHECK(vkCreateDescriptorSetLayout(r->ctx_->device(), &dci, nullptr, &setLayout));
+  r->ctx_->name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, setLayout, "engine interface set 0");
+  r->setLayout_ = vk::UniqueDescriptorSetLayout(*r->ctx_, setLayout);
+  VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pci.setLayoutCount = 1;
+  pci.pSetLayouts = &r->setLayout_.get();
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  RTR_VK_CHECK(vkCreatePipelineLayout(r->ctx_->device(), &pci, nullptr, &layout));
+  r->ctx_->name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, "engine interface layout");
+  r->pipelineLayout_ = vk::UniquePipelineLayout(*r->ctx_, layout);
+  return std::unique_ptr<Renderer>(std::move(r));
+}
+
+Result<gfx::PipelineDesc> VulkanRenderer::effectState(void* self, const std::string& effect) {
+  auto loaded = static_cast<VulkanRenderer*>(self)->effects_.get(effect);
+  if (!loaded) return loaded.error();
+  return (*loaded)->effect.state;
+}
+
+Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
+  PipelineKey key{draw.effect, draw.shadingFrequency, draw.desc};
+  if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
+  auto loaded = effects_.get(draw.effect);
+  if (!loaded) return loaded.error();
+  const LoadedEffect& e = **loaded;
+  vk::GraphicsPipelineInfo info;
+  info.name = draw.effect + " (shading " + std::to_string(draw.shadingFrequency) + ")";
+  info.stages.push_back({VK_SHADER_STAGE_VERTEX_BIT, e.vertex, e.effect.vertex.filename().string()});
+  if (!e.geometry.empty()) {
+    if (!ctx_->features().geometryShader)
+      return makeError("effect '" + draw.effect + "' needs a geometry shader, which this device lacks");
+    info.stages.push_back({VK_SHADER_STAGE_GEOMETRY_BIT, e.geometry, e.effect.geometry.filename().string()});
+  }
+  info.stages.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, e.fragment, e.effect.fragment.filename().string()});
+  info.specialization.push_back({0, draw.shadingFrequency});
+  info.vertexInput = vk::standardVertexInput();
+  info.desc = draw.desc;
+  info.layout = pipelineLayout_.get();
+  auto p = vk::createGraphicsPipeline(*ctx_, info);
+  if (!p) return p.error();
+  VkPipeline handle = p->get();
+  pipelines_.emplace(std::move(key), std::move(*p));
+  return handle;
+}
+
+void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const {
+  f.meshes_.resize(scene.meshes.size());
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    const auto& m = scene.meshes[i];
+    auto& b = f.meshes_[i];
+    b.vertexCount = uint32_t(m.vertices.size());
+    b.indexCount = uint32_t(m.indices.size());
+    if (m.vertices.empty()) continue;
+    b.vertices = vk::makeDeviceBuffer(*ctx_, m.vertices.data(), m.vertices.size() * sizeof(gfx::Vertex),
+                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "mesh '" + m.name + "' vertices");
+    if (!m.indices.empty())
+      b.indices = vk::makeDeviceBuffer(*ctx_, m.indices.data(), m.indices.size() * sizeof(uint32_t),
+                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
+  }
+}
+
+void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const {
+  auto hostBuffer = [&](const void* data, size_t size, VkBufferUsageFlags usage, const char* name) {
+    auto b = vk::makeBuffer(*ctx_, std::max<size_t>(size, 16), usage, true, name);
+    std::memcpy(b->mapped, data, size);
+    return b;
+  };
+  f.frameUbo_ = hostBuffer(&plan.frame, sizeof plan.frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame block");
+  f.lightSsbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                            "lights");
+  f.objectSsbo_ = hostBuffer(plan.objects.data(), plan.objects.size() * sizeof(GpuObject),
+                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "objects");
+
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
+  VkDescriptorPoolCreateInfo pci = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pci.maxSets = 1;
+  pci.poolSizeCount = 2;
+  pci.pPoolSizes = sizes;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  RTR_VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pci, nullptr, &pool));
+  ctx_->name(VK_OBJECT_TYPE_DESCRIPTOR_POOL, pool, "frame descriptors");
+  f.pool_ = vk::UniqueDescriptorPool(*ctx_, pool);
+  VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = pool;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &setLayout_.get();
+  RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, &f.set_));
+
+  VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.lightSsbo_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.objectSsbo_->buffer, 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[3];
+  for (uint32_t i = 0; i < 3; ++i) {
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = f.set_;
+    writes[i].dstBinding = i;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(ctx_->device(), 3, writes, 0, nullptr);
+}
+
+Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene& scene, const FrameOptions& options) {
+  auto plan = planFrame(scene, options, &VulkanRenderer::effectState, this);
+  if (!plan) return plan.error();
+  gfx::DepthFormat depth = gfx::DepthFormat::D32_SFLOAT;
+  for (const auto& d : plan->draws)
+    if (d.desc.targets.depth == gfx::DepthFormat::D32_SFLOAT_S8_UINT) depth = d.desc.targets.depth;
+  for (auto& d : plan->draws) d.desc.targets.depth = depth; // one framebuffer: every pipeline agrees on it
+
+  auto target = vk::OffscreenTarget::create(
+      *ctx_, {uint32_t(options.width), uint32_t(options.height), options.format, depth, options.samples});
+  if (!target) return target.error();
+
+  std::vector<VkPipeline> pipelines;
+  for (const auto& d : plan->draws) {
+    auto p = pipeline(d);
+    if (!p) return p.error();
+    pipelines.push_back(*p);
+  }
+
+  auto f = std::make_unique<VulkanFrame>(*ctx_);
+  f->target_ = std::move(*target);
+  uploadMeshes(scene, *f);
+  bindResources(*f, *plan);
+  f->fence_ = vk::makeFence(*ctx_, "frame fence");
+  f->renderCmd_ = vk::makeCommandBuffer(*ctx_, "frame render");
+  f->readbackCmd_ = vk::makeCommandBuffer(*ctx_, "frame readback");
+
+  VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO}; // re-submittable (no ONE_TIME)
+  VkCommandBuffer cmd = f->renderCmd_.get();
+  RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  f->target_.begin(cmd, plan->clear);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0, nullptr);
+  VkPipeline bound = VK_NULL_HANDLE;
+  int boundMesh = -1;
+  for (size_t i = 0; i < plan->draws.size(); ++i) {
+    const PlannedDraw& d = plan->draws[i];
+    const MeshBuffers& mesh = f->meshes_[d.mesh];
+    if (mesh.vertexCount == 0) continue;
+    if (pipelines[i] != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipelines[i]);
+    if (d.mesh != boundMesh) {
+      VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &mesh.vertices->buffer, &offset);
+      if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+      boundMesh = d.mesh;
+    }
+    if (mesh.indexCount)
+      vkCmdDrawIndexed(cmd, mesh.indexCount, d.instanceCount, 0, 0, d.firstInstance);
+    else
+      vkCmdDraw(cmd, mesh.vertexCount, d.instanceCount, 0, d.firstInstance);
+  }
+  f->target_.end(cmd);
+  RTR_VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkCommandBuffer rb = f->readbackCmd_.get();
+  RTR_VK_CHECK(vkBeginCommandBuffer(rb, &bi));
+  f->target_.recordReadback(rb);
+  RTR_VK_CHECK(vkEndCommandBuffer(rb));
+  return std::unique_ptr<RecordedFrame>(std::move(f));
+}
+
+} // namespace
+
+Result<std::unique_ptr<Renderer>> createVulkanRenderer(const RendererOptions& options) {
+  return VulkanRenderer::create(options);
+}
+
+} // namespace rtr::render

@@ -1,0 +1,48 @@
+#pragma once
+// PipelineDesc -> VkPipeline (dynamic rendering; viewport and scissor are dynamic state). Thin: every
+// field of the description maps onto its Vulkan field (see gfx/pipeline_desc.h), nothing is decided here.
+// The state is checked against the device's features first, so an effect asking for wide lines on a
+// device without them gets an Error, not a validation message.
+#include "core/result.h"
+#include "gfx/pipeline_desc.h"
+#include "vk/resources.h"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace rtr::vk {
+
+struct ShaderStage {
+  VkShaderStageFlagBits stage = VK_SHADER_STAGE_VERTEX_BIT;
+  std::span<const uint32_t> spirv;
+  std::string name; // for debug names and messages
+};
+
+struct SpecConstant {
+  uint32_t id = 0;
+  int32_t value = 0;
+};
+
+struct VertexInput {
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+};
+VertexInput standardVertexInput(); // gfx::Vertex at binding 0, locations 0..3
+
+struct GraphicsPipelineInfo {
+  std::vector<ShaderStage> stages;
+  std::vector<SpecConstant> specialization; // applied to every stage
+  VertexInput vertexInput;
+  gfx::PipelineDesc desc;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  std::string name;
+};
+
+// Why the device cannot run `desc`, or empty when it can.
+std::string unsupportedState(const Context& ctx, const gfx::PipelineDesc& desc);
+
+Result<UniquePipeline> createGraphicsPipeline(const Context& ctx, const GraphicsPipelineInfo& info);
+
+} // namespace rtr::vk

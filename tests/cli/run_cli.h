@@ -1,0 +1,22 @@
+#pragma once
+// Runs the built rtr CLI as a user would (a child process), capturing exit code, stdout and stderr.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rtr::test {
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out, err;
+  int errLines() const; // number of non-empty stderr lines
+};
+
+std::filesystem::path cliPath(); // $RTR_CLI, else buildDir()/rtr
+CliRun runCli(const std::vector<std::string>& args);
+
+// A fresh empty folder under testOutputDir() for one test's files.
+std::filesystem::path scratchDir(const std::string& name);
+void writeText(const std::filesystem::path& p, const std::string& text);
+
+} // namespace rtr::test

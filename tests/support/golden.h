@@ -1,0 +1,27 @@
+#pragma once
+// Golden-image checks for image tests, built on compareImages (the same code as `rtr diff`).
+//   EXPECT_TRUE(rtr::test::matchesGolden(image, "scenes/triangle", {}, "lavapipe 22.3.6"));
+// The golden is sourceDir()/tests/golden/<name>.png. The actual image is compared as a PNG would store
+// it (F32 images sRGB-encoded to 8 bits, see core/image_convert.h), so recording and checking agree.
+//   RTR_UPDATE_GOLDEN=1  write the golden (and <name>.json holding `provenance`, if given) and pass.
+//   golden missing       fail, and write testOutputDir()/<name>.actual.png to look at.
+//   mismatch             fail with formatDiffStats, and write <name>.actual.png and <name>.diff.png.
+//   pass                 write nothing (stale .actual/.diff files from an earlier failure are removed).
+// A recorded golden must be looked at by a person before it is committed; pair it with looksBlank()
+// (support/image_checks.h) so that a black or flat image is never recorded unseen.
+#include "core/image.h"
+
+#include <gtest/gtest.h>
+#include <string>
+
+namespace rtr::test {
+
+struct GoldenRule {
+  double threshold = 2.0 / 255; // a pixel is "over" when any channel differs by more than this
+  double maxShareOver = 0.001;  // pass when at most this share of pixels is over
+};
+
+::testing::AssertionResult matchesGolden(const rtr::Image& actual, const std::string& name,
+                                         const GoldenRule& rule = {}, const std::string& provenance = "");
+
+} // namespace rtr::test

@@ -1,0 +1,46 @@
+#pragma once
+// Pieces shared by the rtr subcommands: the device options, option parsing helpers, and the rule for
+// reporting errors (one line on stderr, "rtr <command>: <message>", exit code 2 for bad input).
+#include "core/result.h"
+#include "gfx/pipeline_desc.h"
+#include "render/renderer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace rtr::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  // the command ran but failed (validation messages, a failed comparison)
+inline constexpr int kExitBadInput = 2; // bad file, option, JSON, glTF, shader, or no usable device
+
+struct DeviceArgs {
+  std::string device;
+  std::string backend = "vulkan";
+  bool validate = false;
+  bool verbose = false;
+};
+
+void addDeviceOptions(CLI::App& cmd, DeviceArgs& args);
+Result<render::RendererOptions> rendererOptions(const DeviceArgs& args);
+
+struct TargetArgs {
+  int width = 1280;
+  int height = 720;
+  int samples = 1;
+  std::string format = "srgb";
+  std::string clear; // "r,g,b,a" linear; empty = scene's or default
+  int camera = -1;   // -1 = the scene's first camera, or a framing camera
+};
+
+void addTargetOptions(CLI::App& cmd, TargetArgs& args);
+Result<render::FrameOptions> frameOptions(const TargetArgs& args);
+
+// Prints "rtr <command>: <message>" and returns kExitBadInput.
+int badInput(const std::string& command, const std::string& message);
+// Prints every validation message and returns kExitFailure when there is any; else kExitOk.
+int reportValidation(const std::string& command, const render::Renderer& renderer);
+void printDevice(const render::Renderer& renderer);
+
+} // namespace rtr::cli

@@ -1,0 +1,31 @@
+// rtr: the command-line front end. Each subcommand lives in its own cmd_*.cpp.
+#include "cmd_render.h"
+#include "common.h"
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  using namespace rtr::cli;
+  CLI::App app{"rtr: the real-time rendering pipeline on Vulkan (lavapipe) with a CPU reference"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "rtr 0.1.0");
+
+  RenderArgs render;
+  CLI::App* renderCmd = addRenderCommand(app, render);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line naming the problem, as every other bad input.
+    std::fprintf(stderr, "rtr: %s (see rtr --help)\n", e.what());
+    return kExitBadInput;
+  }
+  if (renderCmd->parsed()) return runRender(render);
+  return kExitBadInput;
+}
