@@ -2,6 +2,7 @@
 // Built-in "lit" vertex shader: model and view transforms (note §2.3.1), and per-vertex shading when the
 // material asks for Gouraud (§2.3.2). gl_InstanceIndex selects the object record, so an instanced draw
 // (§3.4) and a draw per object (firstInstance = object index) read the same data.
+// Outputs only what the chosen shading frequency needs (each varying costs setup work per triangle).
 #extension GL_GOOGLE_include_directive : require
 #include "lib/shading.glsl"
 #include "lib/interface.glsl"
@@ -9,25 +10,23 @@
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
-layout(location = 3) in vec2 inUv0;
 
-layout(location = 0) out vec3 vWorldPosition;
-layout(location = 1) out vec3 vNormal;
-layout(location = 2) out vec4 vColor; // Phong: base colour; Gouraud/unlit: the shaded colour
-layout(location = 3) out vec2 vUv0;
-layout(location = 4) flat out uint vObject;
+layout(location = 0) out vec3 vWorldPosition; // Phong, flat (the geometry shader needs positions)
+layout(location = 1) out vec3 vNormal;        // Phong, flat
+layout(location = 2) out vec4 vColor;         // Gouraud: the shaded colour; Phong/flat: the vertex colour
 
 void main() {
   ObjectData o = objects[gl_InstanceIndex];
   vec4 world = o.model * vec4(inPosition, 1.0);
-  vWorldPosition = world.xyz;
-  vNormal = mat3(o.normalMatrix) * inNormal;
-  vUv0 = inUv0;
-  vObject = uint(gl_InstanceIndex);
-  vec4 base = o.baseColor * inColor;
-  if (kShadingFrequency == 1 && (o.flags.x & RTR_FLAG_UNLIT) == 0u)
-    vColor = vec4(shadeAllLights(world.xyz, normalize(vNormal), o, base.rgb), base.a);
-  else
-    vColor = base;
+  vec3 n = mat3(o.normalMatrix) * inNormal;
   gl_Position = frame.viewProj * world;
+  if (kShadingFrequency == 1) {
+    vec4 base = material.baseColor * (kVertexColor ? inColor : vec4(1.0));
+    bool unlit = (material.flags.x & RTR_FLAG_UNLIT) != 0u;
+    vColor = unlit ? base : vec4(shadeAllLights(world.xyz, normalize(n), base.rgb), base.a);
+  } else {
+    vWorldPosition = world.xyz;
+    vNormal = n;
+    if (kVertexColor) vColor = inColor;
+  }
 }

@@ -9,20 +9,29 @@
 namespace rtr::render {
 namespace {
 
-GpuObject objectRecord(const glm::mat4& model, const scene::Material& m) {
+GpuObject objectRecord(const glm::mat4& model) {
   GpuObject o{};
   o.model = model;
   // Normals transform by the inverse transpose of the upper 3x3 (note §4.1.7).
   o.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))));
-  o.baseColor = m.baseColor;
-  o.specular = glm::vec4(m.specular, m.shininess);
-  o.emissive = glm::vec4(m.emissive, m.alphaCutoff);
+  return o;
+}
+
+GpuMaterial materialRecord(const scene::Material& m) {
+  GpuMaterial g{};
+  g.baseColor = m.baseColor;
+  g.specular = glm::vec4(m.specular, m.shininess);
+  g.emissive = glm::vec4(m.emissive, m.alphaCutoff);
   uint32_t flags = 0;
   if (m.unlit || m.effect == "unlit") flags |= kFlagUnlit;
-  if (m.alphaMode == scene::AlphaMode::Mask) flags |= kFlagAlphaMask;
-  if (m.doubleSided) flags |= kFlagDoubleSided;
-  o.flags[0] = flags;
-  return o;
+  g.flags[0] = flags;
+  return g;
+}
+
+bool hasVertexColors(const scene::Mesh& mesh) {
+  for (const auto& v : mesh.vertices)
+    if (v.color != glm::vec4(1.0f)) return true;
+  return false;
 }
 
 std::string effectFor(const scene::Material& m) {
@@ -67,6 +76,7 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
   };
   std::vector<Blended> blended;
   const scene::Material fallback;
+  std::vector<int> meshColors(scene.meshes.size(), -1); // -1 unknown, else 0/1
   for (const auto& object : scene.objects) {
     if (object.mesh < 0 || object.mesh >= int(scene.meshes.size()))
       return makeError("object '" + object.name + "' names mesh " + std::to_string(object.mesh) + ", which does not exist");
@@ -75,7 +85,13 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     PlannedDraw d;
     d.mesh = object.mesh;
     d.effect = effectFor(m);
-    d.shadingFrequency = int(m.shading);
+    d.material = materialRecord(m);
+    if (meshColors[object.mesh] < 0) meshColors[object.mesh] = hasVertexColors(scene.meshes[object.mesh]);
+    d.variant.shadingFrequency = int(m.shading);
+    d.variant.vertexColor = meshColors[object.mesh];
+    d.variant.lightCount = int(plan.lights.size());
+    d.variant.alphaMask = m.alphaMode == scene::AlphaMode::Mask;
+    d.variant.doubleSided = m.doubleSided;
     auto state = effectState(user, d.effect);
     if (!state) return state.error();
     d.desc = *state;
@@ -98,7 +114,7 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.instanceCount = uint32_t(object.transforms.size());
     for (size_t i = 0; i < object.transforms.size(); ++i) {
       const glm::mat4& model = object.transforms[i];
-      plan.objects.push_back(objectRecord(model, m));
+      plan.objects.push_back(objectRecord(model));
       if (!splitInstances) continue;
       PlannedDraw one = d;
       one.firstInstance = uint32_t(plan.objects.size() - 1);

@@ -15,10 +15,24 @@
 
 namespace rtr::render {
 
+// The specialization constants of the engine interface (shaders/lib/interface.glsl), constant_id = field
+// index: static flow control (note §3.2), so each combination is its own pipeline. Plain int32 values.
+struct ShaderVariant {
+  int32_t shadingFrequency = 2; // 0: flat, 1: Gouraud, 2: Phong
+  int32_t vertexColor = 0;      // the mesh has colours other than white
+  int32_t lightCount = 1;       // the sum over lights is unrolled for this count
+  int32_t alphaMask = 0;        // alpha mode "mask": the pixel shader may discard
+  int32_t doubleSided = 0;      // back faces are drawn, shaded with the flipped normal
+  bool operator==(const ShaderVariant&) const = default;
+};
+inline constexpr int kShaderVariantConstants = 5;
+static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
+
 struct PlannedDraw {
   int mesh = -1;
   std::string effect; // built-in effect name ("lit", "lit-flat") or an effect file path
-  int shadingFrequency = 2; // specialization constant 0: 0 flat, 1 Gouraud, 2 Phong
+  ShaderVariant variant;
+  GpuMaterial material{}; // push constants
   gfx::PipelineDesc desc;   // the effect's state with alpha mode, sidedness, samples and formats applied
   uint32_t firstInstance = 0; // index of the first object record
   uint32_t instanceCount = 1;

@@ -9,9 +9,7 @@
 
 namespace rtr::render {
 
-inline constexpr uint32_t kFlagUnlit = 1u;
-inline constexpr uint32_t kFlagAlphaMask = 2u;
-inline constexpr uint32_t kFlagDoubleSided = 4u;
+inline constexpr uint32_t kFlagUnlit = 1u; // RTR_FLAG_UNLIT
 
 struct GpuFrame {
   glm::mat4 view;
@@ -32,11 +30,16 @@ static_assert(sizeof(GpuLight) == 32);
 struct GpuObject {
   glm::mat4 model;
   glm::mat4 normalMatrix;
+};
+static_assert(sizeof(GpuObject) == 128);
+
+// Push constants, one block per draw (the material).
+struct GpuMaterial {
   glm::vec4 baseColor;
   glm::vec4 specular; // rgb c_spec, w shininess
   glm::vec4 emissive; // rgb emission, w alpha cutoff
   uint32_t flags[4];
 };
-static_assert(sizeof(GpuObject) == 192 && offsetof(GpuObject, baseColor) == 128 && offsetof(GpuObject, flags) == 176);
+static_assert(sizeof(GpuMaterial) == 64 && offsetof(GpuMaterial, flags) == 48);
 
 } // namespace rtr::render

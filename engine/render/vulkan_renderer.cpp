@@ -18,11 +18,11 @@ namespace {
 
 struct PipelineKey {
   std::string effect;
-  int frequency;
+  ShaderVariant variant;
   gfx::PipelineDesc desc;
   bool operator<(const PipelineKey& o) const {
     if (effect != o.effect) return effect < o.effect;
-    if (frequency != o.frequency) return frequency < o.frequency;
+    if (int c = std::memcmp(&variant, &o.variant, sizeof variant); c != 0) return c < 0;
     return std::memcmp(&desc, &o.desc, sizeof desc) < 0; // no padding: bytewise order is well defined
   }
 };
@@ -30,6 +30,7 @@ struct PipelineKey {
 struct MeshBuffers {
   vk::UniqueBuffer vertices, indices;
   uint32_t vertexCount = 0, indexCount = 0;
+  VkIndexType indexType = VK_INDEX_TYPE_UINT32;
 };
 
 class VulkanFrame final : public RecordedFrame {
@@ -115,7 +116,10 @@ Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& 
   RTR_VK_CHECK(vkCreateDescriptorSetLayout(r->ctx_->device(), &dci, nullptr, &setLayout));
   r->ctx_->name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, setLayout, "engine interface set 0");
   r->setLayout_ = vk::UniqueDescriptorSetLayout(*r->ctx_, setLayout);
+  VkPushConstantRange materialRange = {stages, 0, sizeof(GpuMaterial)};
   VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  pci.pushConstantRangeCount = 1;
+  pci.pPushConstantRanges = &materialRange;
   pci.setLayoutCount = 1;
   pci.pSetLayouts = &r->setLayout_.get();
   VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -132,13 +136,13 @@ Result<gfx::PipelineDesc> VulkanRenderer::effectState(void* self, const std::str
 }
 
 Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
-  PipelineKey key{draw.effect, draw.shadingFrequency, draw.desc};
+  PipelineKey key{draw.effect, draw.variant, draw.desc};
   if (auto it = pipelines_.find(key); it != pipelines_.end()) return it->second.get();
   auto loaded = effects_.get(draw.effect);
   if (!loaded) return loaded.error();
   const LoadedEffect& e = **loaded;
   vk::GraphicsPipelineInfo info;
-  info.name = draw.effect + " (shading " + std::to_string(draw.shadingFrequency) + ")";
+  info.name = draw.effect + " (shading " + std::to_string(draw.variant.shadingFrequency) + ")";
   info.stages.push_back({VK_SHADER_STAGE_VERTEX_BIT, e.vertex, e.effect.vertex.filename().string()});
   if (!e.geometry.empty()) {
     if (!ctx_->features().geometryShader)
@@ -146,8 +150,10 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
     info.stages.push_back({VK_SHADER_STAGE_GEOMETRY_BIT, e.geometry, e.effect.geometry.filename().string()});
   }
   info.stages.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, e.fragment, e.effect.fragment.filename().string()});
-  info.specialization.push_back({0, draw.shadingFrequency});
-  info.vertexInput = vk::standardVertexInput();
+  int32_t constants[kShaderVariantConstants];
+  std::memcpy(constants, &draw.variant, sizeof constants);
+  for (int id = 0; id < kShaderVariantConstants; ++id) info.specialization.push_back({uint32_t(id), constants[id]});
+  info.vertexInput = vk::standardVertexInput(e.vertex);
   info.desc = draw.desc;
   info.layout = pipelineLayout_.get();
   auto p = vk::createGraphicsPipeline(*ctx_, info);
@@ -167,9 +173,17 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
     if (m.vertices.empty()) continue;
     b.vertices = vk::makeDeviceBuffer(*ctx_, m.vertices.data(), m.vertices.size() * sizeof(gfx::Vertex),
                                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "mesh '" + m.name + "' vertices");
-    if (!m.indices.empty())
+    if (m.indices.empty()) continue;
+    // 16-bit indices when every index fits: half the index traffic, as any engine would do.
+    if (m.vertices.size() <= 65536) {
+      std::vector<uint16_t> small(m.indices.begin(), m.indices.end());
+      b.indexType = VK_INDEX_TYPE_UINT16;
+      b.indices = vk::makeDeviceBuffer(*ctx_, small.data(), small.size() * sizeof(uint16_t),
+                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
+    } else {
       b.indices = vk::makeDeviceBuffer(*ctx_, m.indices.data(), m.indices.size() * sizeof(uint32_t),
                                        VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
+    }
   }
 }
 
@@ -249,15 +263,22 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0, nullptr);
   VkPipeline bound = VK_NULL_HANDLE;
   int boundMesh = -1;
+  const GpuMaterial* boundMaterial = nullptr;
+  const VkShaderStageFlags materialStages =
+      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   for (size_t i = 0; i < plan->draws.size(); ++i) {
     const PlannedDraw& d = plan->draws[i];
     const MeshBuffers& mesh = f->meshes_[d.mesh];
     if (mesh.vertexCount == 0) continue;
     if (pipelines[i] != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipelines[i]);
+    if (!boundMaterial || std::memcmp(boundMaterial, &d.material, sizeof d.material) != 0) {
+      vkCmdPushConstants(cmd, pipelineLayout_.get(), materialStages, 0, sizeof d.material, &d.material);
+      boundMaterial = &d.material;
+    }
     if (d.mesh != boundMesh) {
       VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, 0, 1, &mesh.vertices->buffer, &offset);
-      if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, VK_INDEX_TYPE_UINT32);
+      if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, mesh.indexType);
       boundMesh = d.mesh;
     }
     if (mesh.indexCount)

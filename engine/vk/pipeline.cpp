@@ -3,6 +3,7 @@
 #include "gfx/vertex.h"
 #include "vk/check.h"
 #include "vk/pipeline_tables.h"
+#include "vk/spirv_inputs.h"
 
 #include <array>
 
@@ -28,13 +29,18 @@ bool usesDualSource(gfx::BlendFactor f) {
 
 } // namespace
 
-VertexInput standardVertexInput() {
+VertexInput standardVertexInput(std::span<const uint32_t> vertexSpirv) {
+  const VkVertexInputAttributeDescription all[] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, position))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, normal))},
+      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(gfx::Vertex, color))},
+      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(gfx::Vertex, uv0))},
+  };
+  const std::set<uint32_t> used = spirvInputLocations(vertexSpirv);
   VertexInput in;
   in.bindings.push_back({0, sizeof(gfx::Vertex), VK_VERTEX_INPUT_RATE_VERTEX});
-  in.attributes.push_back({0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, position))});
-  in.attributes.push_back({1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, normal))});
-  in.attributes.push_back({2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(gfx::Vertex, color))});
-  in.attributes.push_back({3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(gfx::Vertex, uv0))});
+  for (const auto& a : all)
+    if (used.count(a.location)) in.attributes.push_back(a);
   return in;
 }
 

@@ -1,4 +1,5 @@
 // rtr: the command-line front end. Each subcommand lives in its own cmd_*.cpp.
+#include "cmd_bench.h"
 #include "cmd_render.h"
 #include "common.h"
 
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
 
   RenderArgs render;
   CLI::App* renderCmd = addRenderCommand(app, render);
+  BenchArgs bench;
+  CLI::App* benchCmd = addBenchCommand(app, bench);
 
   try {
     app.parse(argc, argv);
@@ -27,5 +30,6 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   if (renderCmd->parsed()) return runRender(render);
+  if (benchCmd->parsed()) return runBench(bench);
   return kExitBadInput;
 }

@@ -1,0 +1,20 @@
+#pragma once
+#include "common.h"
+
+namespace rtr::cli {
+
+struct BenchArgs {
+  std::string scene = "spheres";
+  int n = 16;
+  std::string variant = "instanced";
+  int samples = 1;
+  int frames = 60;
+  int warmup = 10;
+  bool compareRaw = false;
+  DeviceArgs device;
+};
+
+CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args);
+int runBench(const BenchArgs& args);
+
+} // namespace rtr::cli
