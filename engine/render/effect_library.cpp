@@ -23,9 +23,14 @@ Result<std::vector<uint32_t>> compileStage(const std::filesystem::path& file, sh
     if (text.empty()) return std::nullopt;
     return std::string(text);
   };
-  auto spirv = shader::compileGlslFile(file, options);
-  if (!spirv) return spirv.error();
-  return std::move(spirv->words);
+  shader::Compilation c = shader::compileGlslFileDetailed(file, options);
+  if (!c.ok()) {
+    // One line for the CLI: the first diagnostic, with a count of the rest.
+    std::string line = shader::formatDiagnostic(c.errors.front());
+    if (c.errors.size() > 1) line += " (and " + std::to_string(c.errors.size() - 1) + " more)";
+    return makeError(line);
+  }
+  return std::move(c.spirv.words);
 }
 
 Result<std::unique_ptr<LoadedEffect>> loadBuiltin(const std::string& name) {

@@ -1,5 +1,6 @@
 // rtr's scene JSON (docs/scene-format.md): the top level, materials; cameras and lights are in
 // scene_json_view.cpp, objects and meshes in scene_json_objects.cpp, transforms in transform_json.cpp.
+#include "scene/effect.h"
 #include "scene/load.h"
 #include "scene/scene_json_parts.h"
 
@@ -54,11 +55,35 @@ bool readBaseColor(const Value& v, glm::vec4& out) {
   return true;
 }
 
+// An effect's "params" are the defaults of the materials that use it: the built-in material fields named
+// base_color, specular, shininess, emissive and alpha_cutoff take the effect's values first, and the
+// material's own keys override them. Other parameter names are kept by the effect for its shaders.
+void applyEffectDefaults(const Effect& e, Material& m) {
+  auto take = [&](const char* name, float* dst, size_t n) {
+    auto it = e.params.find(name);
+    if (it == e.params.end()) return;
+    const auto& v = it->second;
+    for (size_t i = 0; i < n && i < v.size(); ++i) dst[i] = v[i];
+    if (v.size() == 1)
+      for (size_t i = 1; i < n && name != std::string_view("base_color"); ++i) dst[i] = v[0]; // a scalar colour
+  };
+  take("base_color", &m.baseColor[0], 4);
+  take("specular", &m.specular[0], 3);
+  take("shininess", &m.shininess, 1);
+  take("emissive", &m.emissive[0], 3);
+  take("alpha_cutoff", &m.alphaCutoff, 1);
+}
+
 bool readMaterial(const Value& v, const std::filesystem::path& dir, Material& m) {
   auto o = ObjectReader::open(v, {"effect", "base_color", "specular", "shininess", "emissive", "shading",
                                   "alpha_mode", "alpha_cutoff", "double_sided", "unlit"});
   if (!o) return false;
   if (auto e = o->get("effect"); e && !readEffectName(*e, dir, m.effect)) return false;
+  if (m.effect != "lit" && m.effect != "unlit") {
+    auto effect = loadEffect(m.effect);
+    if (!effect) return o->get("effect")->fail(effect.error().message);
+    applyEffectDefaults(*effect, m);
+  }
   if (auto c = o->get("base_color"); c && !readBaseColor(*c, m.baseColor)) return false;
   size_t shading = size_t(m.shading), alphaMode = size_t(m.alphaMode);
   if (auto s = o->get("shading"); s && !s->readName(kShadingNames, std::size(kShadingNames), shading))

@@ -175,9 +175,16 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   take(have.samplerAnisotropy, enable.samplerAnisotropy, f.samplerAnisotropy);
   take(have.depthBiasClamp, enable.depthBiasClamp, f.depthBiasClamp);
 
+  VkPhysicalDeviceVulkan13Features have13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 have2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  have2.pNext = &have13;
+  vkGetPhysicalDeviceFeatures2(ctx->physical_, &have2);
+  if (!have13.dynamicRendering || !have13.synchronization2)
+    return makeError(std::string("device '") + ctx->props_.deviceName + "' lacks dynamicRendering or synchronization2");
   VkPhysicalDeviceVulkan13Features v13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   v13.dynamicRendering = VK_TRUE;
   v13.synchronization2 = VK_TRUE;
+  v13.maintenance4 = have13.maintenance4; // relaxed stage-interface matching (an unread output is fine)
   VkPhysicalDeviceVulkan12Features v12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   v12.pNext = &v13;
 

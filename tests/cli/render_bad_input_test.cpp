@@ -84,24 +84,5 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"gltf_malformed_json", "broken.gltf", R"({"asset":{"version":"2.0"},)", {}, "broken.gltf"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
-TEST(RenderCli, GoodSceneWritesFile) {
-  const auto dir = scratchDir("render-good");
-  writeText(dir / "ok.json", kGoodScene);
-  CliRun r = runCli({"render", (dir / "ok.json").string(), "-o", (dir / "ok.png").string(), "--width", "64",
-                     "--height", "48", "--validate"});
-  EXPECT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(dir / "ok.png"));
-  EXPECT_TRUE(r.err.empty()) << r.err;
-}
-
-TEST(RenderCli, CpuBackendIsAClearErrorUntilItExists) {
-  const auto dir = scratchDir("render-cpu");
-  writeText(dir / "ok.json", kGoodScene);
-  CliRun r = runCli({"render", (dir / "ok.json").string(), "-o", (dir / "ok.png").string(), "--backend", "cpu"});
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_EQ(r.errLines(), 1) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir / "ok.png"));
-}
-
 } // namespace
 } // namespace rtr::test

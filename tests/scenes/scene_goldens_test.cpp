@@ -18,7 +18,7 @@ TEST_P(SceneGolden, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Assets, SceneGolden,
                          ::testing::Values("default", "shading-frequencies", "projection-ortho",
-                                           "projection-perspective", "alpha-modes", "lights"));
+                                           "projection-perspective", "alpha-modes", "lights", "custom-effect"));
 
 TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
   Image image = renderOk(loadAsset("scenes/default.json"), smallFrame(4));
@@ -28,7 +28,7 @@ TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
 // Every assets scene file is covered by the list above (a new scene without a golden test fails here).
 TEST(SceneAssets, EverySceneHasAGoldenTest) {
   const std::vector<std::string> listed = {"default", "shading-frequencies", "projection-ortho",
-                                           "projection-perspective", "alpha-modes", "lights"};
+                                           "projection-perspective", "alpha-modes", "lights", "custom-effect"};
   for (const auto& entry : std::filesystem::directory_iterator(sourceDir() / "assets" / "scenes")) {
     if (entry.path().extension() != ".json") continue;
     const std::string stem = entry.path().stem().string();
