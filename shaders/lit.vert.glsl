@@ -20,6 +20,7 @@ void main() {
   vec4 world = o.model * vec4(inPosition, 1.0);
   vec3 n = mat3(o.normalMatrix) * inNormal;
   gl_Position = frame.viewProj * world;
+  gl_PointSize = 1.0; // point-list topologies read it (the pipeline must not depend on the topology)
   if (kShadingFrequency == 1) {
     vec4 base = material.baseColor * (kVertexColor ? inColor : vec4(1.0));
     bool unlit = (material.flags.x & RTR_FLAG_UNLIT) != 0u;

@@ -29,7 +29,7 @@ rtr_add_test_folder(core rtr_core)
 rtr_add_test_folder(gfx rtr_gfx)
 rtr_add_test_folder(shader rtr_shader)
 rtr_add_test_folder(scene rtr_scene)
-rtr_add_test_folder(vk rtr_vk)
+rtr_add_test_folder(vk rtr_vk rtr_builtin_shaders)
 rtr_add_test_folder(scenes rtr_render rtr_scene)
 rtr_add_test_folder(cli rtr_core)
 

@@ -17,4 +17,5 @@ void main() {
   vWorldPosition = world.xyz;
   vNormal = mat3(o.normalMatrix) * inNormal;
   gl_Position = frame.viewProj * world;
+  gl_PointSize = 1.0;
 }

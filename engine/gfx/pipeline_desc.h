@@ -165,7 +165,7 @@ static_assert(sizeof(TargetFormats) == 8);
 static_assert(sizeof(PipelineDesc) == 128, "no implicit padding: the struct is hashed bytewise");
 
 // FNV-1a over the bytes (there is no implicit padding, see above).
-uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 1469598103934665603ull);
+uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 14695981039346656037ull);
 inline uint64_t hash(const PipelineDesc& d) { return hashBytes(&d, sizeof d); }
 
 // Common presets, named as the note names them (§5.7).

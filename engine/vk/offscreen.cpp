@@ -54,8 +54,8 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
     offered += (offered.empty() ? "" : ", ") + std::to_string(s);
   }
   if (!countOffered)
-    return makeError("--samples " + std::to_string(info.samples) + " is not offered by this device (offered: " + offered +
-                     ")");
+    return makeError(std::to_string(info.samples) + " samples per pixel are not offered by this device (offered: " +
+                     offered + ")");
   const VkFormat colorFormat = toVk(kColorFormat, info.color);
   const VkSampleCountFlagBits samples = VkSampleCountFlagBits(info.samples);
   VkImageUsageFlags colorUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;

@@ -57,6 +57,8 @@ std::string unsupportedState(const Context& ctx, const gfx::PipelineDesc& d) {
     return "depth bias clamp needs depthBiasClamp";
   if (d.multisample.sampleShading && !f.sampleRateShading) return "sample shading needs sampleRateShading";
   if (d.multisample.alphaToOne && !f.alphaToOne) return "alpha-to-one needs alphaToOne";
+  if (d.multisample.sampleShading && !(d.multisample.minSampleShading >= 0.0f && d.multisample.minSampleShading <= 1.0f))
+    return "min sample shading must be in [0, 1]";
   if (d.depthStencil.depthBoundsTest && !f.depthBounds) return "depth bounds test needs depthBounds";
   bool sampleOk = false;
   for (int s : ctx.framebufferSampleCounts()) sampleOk |= s == d.multisample.samples;

@@ -70,6 +70,9 @@ TEST(DocsExamples, SceneFragmentsInSceneFormatParse) {
   const auto dir = test::testOutputDir() / "docs_examples";
   std::filesystem::create_directories(dir / "effects");
   std::ofstream(dir / "effects" / "glow.json") << R"({"vertex": "v.glsl", "fragment": "f.glsl"})";
+  // A material that names an effect loads it (its params are the material's defaults), shaders included.
+  std::ofstream(dir / "effects" / "v.glsl") << "";
+  std::ofstream(dir / "effects" / "f.glsl") << "";
   const std::string materials = R"("materials": {"red": {}})";
   int fragments = 0;
   for (const std::string& block : jsonBlocks(doc)) {

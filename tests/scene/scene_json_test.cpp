@@ -143,10 +143,15 @@ TEST(SceneJson, MaterialsAndDefaults) {
 TEST(SceneJson, EffectPathsResolveAgainstTheSceneFile) {
   const auto dir = test::testOutputDir() / "scene_json_effect_path";
   std::filesystem::create_directories(dir / "fx");
-  std::ofstream(dir / "fx" / "glow.json") << R"({"vertex": "a.glsl", "fragment": "b.glsl"})";
+  std::ofstream(dir / "fx" / "glow.json") << R"({"vertex": "a.glsl", "fragment": "b.glsl",
+                                               "params": {"shininess": 7, "base_color": [1, 0, 0]}})";
+  std::ofstream(dir / "fx" / "a.glsl") << "";
+  std::ofstream(dir / "fx" / "b.glsl") << "";
   Scene s =
       parseOk(R"({"materials": {"m": {"effect": "fx/../fx/glow.json"}}, "objects": []})", dir / "s.json");
   ASSERT_EQ(s.materials.size(), 1u);
+  EXPECT_EQ(s.materials[0].shininess, 7.0f) << "the effect's params are the material's defaults";
+  EXPECT_EQ(s.materials[0].baseColor, glm::vec4(1, 0, 0, 1));
   EXPECT_EQ(std::filesystem::path(s.materials[0].effect),
             std::filesystem::absolute(dir / "fx" / "glow.json"));
 }

@@ -55,7 +55,7 @@ bool parse(int argc, char** argv, Options* o) {
 }
 
 uint64_t fnv1a(const std::vector<uint8_t>& bytes) {
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = 14695981039346656037ull;
   for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
   return h;
 }
