@@ -1,7 +1,7 @@
 #pragma once
 // The scene as the renderers see it: meshes, materials, objects placed by model transforms (note §2.3.1),
 // cameras, directional lights (§5.2) and an ambient term. Both backends consume exactly this.
-// Loaders: scene/scene_json.h (rtr's JSON), scene/gltf_import.h (glTF 2.0), scene/load.h picks by extension.
+// Loaders (scene/load.h): parseSceneJson (rtr JSON), importGltf (glTF 2.0), loadScene picks by extension.
 #include "gfx/pipeline_desc.h"
 #include "gfx/vertex.h"
 
