@@ -17,15 +17,15 @@ void main() {
   if (kShadingFrequency != 2) {
     color = vColor; // already shaded per vertex or per primitive
   } else {
-    vec4 base = material.baseColor * (kVertexColor ? vColor : vec4(1.0));
-    if ((material.flags.x & RTR_FLAG_UNLIT) != 0u) {
-      color = base;
+    vec4 vertexColor = kVertexColor ? vColor : vec4(1.0);
+    if (kUnlit) {
+      color = material.baseColor * vertexColor;
     } else {
       vec3 n = normalize(vNormal);
       if (kDoubleSided && !gl_FrontFacing) n = -n; // single-sided back faces are culled
-      color = vec4(shadeAllLights(vWorldPosition, n, base.rgb), base.a);
+      color = vec4(shadeAllLights(vWorldPosition, n, vertexColor.rgb), material.baseColor.a * vertexColor.a);
     }
   }
-  if (kAlphaMask && color.a < material.emissive.w) discard;
-  outColor = color;
+  if (kAlphaMask && color.a < material.Kd.w) discard;
+  outColor = vec4(color.rgb, kAlphaBlend ? color.a : 1.0);
 }

@@ -1,11 +1,12 @@
 #version 450
 // Built-in "lit" vertex shader: model and view transforms (note §2.3.1), and per-vertex shading when the
-// material asks for Gouraud (§2.3.2). gl_InstanceIndex selects the object record, so an instanced draw
-// (§3.4) and a draw per object (firstInstance = object index) read the same data.
+// material asks for Gouraud (§2.3.2). The model transform is a per-instance stream, so an instanced draw
+// (§3.4) and a draw per object (firstInstance = object index) read the same records.
 // Outputs only what the chosen shading frequency needs (each varying costs setup work per triangle).
 #extension GL_GOOGLE_include_directive : require
 #include "lib/shading.glsl"
 #include "lib/interface.glsl"
+#include "lib/vertex_inputs.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -16,15 +17,14 @@ layout(location = 1) out vec3 vNormal;        // Phong, flat
 layout(location = 2) out vec4 vColor;         // Gouraud: the shaded colour; Phong/flat: the vertex colour
 
 void main() {
-  ObjectData o = objects[gl_InstanceIndex];
-  vec4 world = o.model * vec4(inPosition, 1.0);
-  vec3 n = mat3(o.normalMatrix) * inNormal;
+  vec4 world = inModel * vec4(inPosition, 1.0);
+  vec3 n = rtrWorldNormal(inNormal);
   gl_Position = frame.viewProj * world;
   gl_PointSize = 1.0; // point-list topologies read it (the pipeline must not depend on the topology)
   if (kShadingFrequency == 1) {
-    vec4 base = material.baseColor * (kVertexColor ? inColor : vec4(1.0));
-    bool unlit = (material.flags.x & RTR_FLAG_UNLIT) != 0u;
-    vColor = unlit ? base : vec4(shadeAllLights(world.xyz, normalize(n), base.rgb), base.a);
+    vec4 vertexColor = kVertexColor ? inColor : vec4(1.0);
+    vColor = kUnlit ? material.baseColor * vertexColor
+                    : vec4(shadeAllLights(world.xyz, normalize(n), vertexColor.rgb), material.baseColor.a * vertexColor.a);
   } else {
     vWorldPosition = world.xyz;
     vNormal = n;

@@ -23,12 +23,11 @@ void main() {
   vec3 center = (p0 + p1 + p2) / 3.0;
   // A mirrored model transform flips the winding, so orient the face normal like the vertex normals.
   if (dot(faceNormal, vNormal[0] + vNormal[1] + vNormal[2]) < 0.0) faceNormal = -faceNormal;
-  if (kDoubleSided && dot(faceNormal, viewVector(frame.eye, center)) < 0.0)
+  if (kDoubleSided && dot(faceNormal, viewVector(vec4(frame.eye.xyz, kOrthographic ? 0.0 : 1.0), center)) < 0.0)
     faceNormal = -faceNormal;
   vec4 vertexColor = kVertexColor ? (vColor[0] + vColor[1] + vColor[2]) / 3.0 : vec4(1.0);
-  vec4 base = material.baseColor * vertexColor;
-  bool unlit = (material.flags.x & RTR_FLAG_UNLIT) != 0u;
-  vec4 shaded = unlit ? base : vec4(shadeAllLights(center, faceNormal, base.rgb), base.a);
+  vec4 shaded = kUnlit ? material.baseColor * vertexColor
+                       : vec4(shadeAllLights(center, faceNormal, vertexColor.rgb), material.baseColor.a * vertexColor.a);
   for (int i = 0; i < 3; ++i) {
     gWorldPosition = vWorldPosition[i];
     gNormal = faceNormal;

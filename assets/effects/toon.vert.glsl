@@ -4,6 +4,7 @@
 // constants) comes from the embedded shader library, so an effect needs no set-up code of its own.
 #include "lib/shading.glsl"
 #include "lib/interface.glsl"
+#include "lib/vertex_inputs.glsl"
 
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
@@ -12,10 +13,9 @@ layout(location = 0) out vec3 vWorldPosition;
 layout(location = 1) out vec3 vNormal;
 
 void main() {
-  ObjectData o = objects[gl_InstanceIndex];
-  vec4 world = o.model * vec4(inPosition, 1.0);
+  vec4 world = inModel * vec4(inPosition, 1.0);
   vWorldPosition = world.xyz;
-  vNormal = mat3(o.normalMatrix) * inNormal;
+  vNormal = rtrWorldNormal(inNormal);
   gl_Position = frame.viewProj * world;
   gl_PointSize = 1.0;
 }

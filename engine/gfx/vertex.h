@@ -1,21 +1,63 @@
 #pragma once
-// The engine's one mesh vertex, shared by every built-in effect and by the CPU reference.
-// Shader side: shaders/lib/interface.glsl declares the same locations.
+// The engine's vertex data, shared by every built-in effect and by the CPU reference.
+//
+// On the CPU a mesh stores interleaved gfx::Vertex records. On the GPU each attribute is its own stream
+// (structure of arrays), and the per-instance model transform is an instance-rate stream: the input
+// assembler (note §3.4) weaves the streams into vertices and performs instancing. A pipeline fetches only
+// the streams its vertex shader declares (vk/spirv_inputs.h), so a shader that ignores colours or texture
+// coordinates costs no fetch for them. Shader side: shaders/lib/vertex_inputs.glsl.
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <cstdint>
 
 namespace rtr::gfx {
 
 struct Vertex {
-  glm::vec3 position{0.0f};        // location 0
+  glm::vec3 position{0.0f};           // location 0
   glm::vec3 normal{0.0f, 0.0f, 1.0f}; // location 1
-  glm::vec4 color{1.0f};           // location 2: COLOR_0 (linear RGBA), white when the mesh has none
-  glm::vec2 uv0{0.0f};             // location 3: TEXCOORD_0 (textures arrive later; carried already)
+  glm::vec4 color{1.0f};              // location 2: COLOR_0 (linear RGBA), white when the mesh has none
+  glm::vec2 uv0{0.0f};                // location 3: TEXCOORD_0
 };
 static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, color) == 24 &&
               offsetof(Vertex, uv0) == 40);
+
+// One record per instance: the model transform (note §2.3.1) and the normal matrix, the transpose of the
+// inverse of the model's upper 3x3 (note §4.1.7), stored as three vec4 columns (w unused).
+struct InstanceData {
+  glm::mat4 model{1.0f};    // locations 4..7 (columns)
+  glm::vec4 normal[3] = {}; // locations 8..10 (columns, read as vec3)
+};
+static_assert(sizeof(InstanceData) == 112);
+
+enum class VertexFormat : uint8_t { Float2, Float3, Float4, Count };
+
+struct VertexStream {
+  uint32_t location;
+  uint32_t binding;
+  VertexFormat format;
+  uint32_t offset; // within the binding's element
+  uint32_t stride; // of the binding's elements
+  bool perInstance;
+};
+
+inline constexpr uint32_t kInstanceBinding = 4;
+// location -> stream. Bindings 0..3 are the mesh's attribute arrays, binding 4 the instance records.
+inline constexpr VertexStream kVertexStreams[] = {
+    {0, 0, VertexFormat::Float3, 0, 12, false},  // position
+    {1, 1, VertexFormat::Float3, 0, 12, false},  // normal
+    {2, 2, VertexFormat::Float4, 0, 16, false},  // colour
+    {3, 3, VertexFormat::Float2, 0, 8, false},   // uv0
+    {4, 4, VertexFormat::Float4, 0, 112, true},  // model, column 0
+    {5, 4, VertexFormat::Float4, 16, 112, true}, // model, column 1
+    {6, 4, VertexFormat::Float4, 32, 112, true}, // model, column 2
+    {7, 4, VertexFormat::Float4, 48, 112, true}, // model, column 3
+    {8, 4, VertexFormat::Float3, 64, 112, true}, // normal matrix, column 0
+    {9, 4, VertexFormat::Float3, 80, 112, true}, // normal matrix, column 1
+    {10, 4, VertexFormat::Float3, 96, 112, true}, // normal matrix, column 2
+};
 
 } // namespace rtr::gfx

@@ -65,7 +65,10 @@ Result<CameraSetup> setupCamera(const scene::Scene& scene, std::optional<int> in
   s.view = glm::inverse(cam.cameraToWorld);
   s.orthographic = cam.projection == scene::ProjectionType::Orthographic;
   if (s.orthographic) {
-    s.proj = orthographicVk(cam.left, cam.right, cam.bottom, cam.top, cam.znear, cam.zfar);
+    // As for perspective, the vertical extent is the camera's and the width follows the target's aspect,
+    // around the volume's horizontal centre, so orthographic pictures are not stretched either.
+    const float cx = 0.5f * (cam.left + cam.right), halfWidth = 0.5f * (cam.top - cam.bottom) * aspect;
+    s.proj = orthographicVk(cx - halfWidth, cx + halfWidth, cam.bottom, cam.top, cam.znear, cam.zfar);
     // The eye is at infinity: v is the camera's +Z (toward the viewer) in world space.
     s.eye = glm::vec4(glm::normalize(glm::vec3(cam.cameraToWorld[2])), 0.0f);
   } else {

@@ -25,8 +25,8 @@ void sceneBounds(const scene::Scene& scene, glm::vec3& lo, glm::vec3& hi);
 scene::Camera framingCamera(const scene::Scene& scene, float aspect);
 
 // `index` picks scene.cameras[index] (out of range: Error naming the count); none: the scene's first camera,
-// else framingCamera(). The aspect of the target is used (a camera's own aspect ratio is ignored so that
-// pictures are never stretched).
+// else framingCamera(). The aspect of the target is used (a camera's own aspect ratio, and the width of an
+// orthographic volume, are ignored: the vertical extent is kept, so pictures are never stretched).
 Result<CameraSetup> setupCamera(const scene::Scene& scene, std::optional<int> index, float aspect);
 
 } // namespace rtr::render

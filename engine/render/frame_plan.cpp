@@ -1,30 +1,45 @@
 #include "render/frame_plan.h"
 
+#include "gfx/shading.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace rtr::render {
 namespace {
 
-GpuObject objectRecord(const glm::mat4& model) {
-  GpuObject o{};
+gfx::InstanceData instanceRecord(const glm::mat4& model) {
+  gfx::InstanceData o;
   o.model = model;
   // Normals transform by the inverse transpose of the upper 3x3 (note §4.1.7).
-  o.normalMatrix = glm::mat4(glm::transpose(glm::inverse(glm::mat3(model))));
+  const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(model)));
+  for (int c = 0; c < 3; ++c) o.normal[c] = glm::vec4(n[c], 0.0f);
   return o;
 }
 
-GpuMaterial materialRecord(const scene::Material& m) {
+// True when the upper 3x3 is a rotation times a uniform scale (orthogonal columns of equal length): then
+// the normal matrix equals it up to scale, and the shader can skip it (the cheap case of §4.1.7).
+bool rotationWithUniformScale(const glm::mat4& m) {
+  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+  const float l0 = glm::dot(c0, c0), l1 = glm::dot(c1, c1), l2 = glm::dot(c2, c2);
+  const float tol = 1e-5f * std::max({l0, l1, l2});
+  return std::abs(l0 - l1) <= tol && std::abs(l0 - l2) <= tol && std::abs(glm::dot(c0, c1)) <= tol &&
+         std::abs(glm::dot(c0, c2)) <= tol && std::abs(glm::dot(c1, c2)) <= tol;
+}
+
+// The per-model constants of §5.5.1, with the shading library's own formulas.
+GpuMaterial materialRecord(const scene::Material& m, const glm::vec3& ambient) {
   GpuMaterial g{};
+  const glm::vec3 cdiff(m.baseColor);
   g.baseColor = m.baseColor;
-  g.specular = glm::vec4(m.specular, m.shininess);
-  g.emissive = glm::vec4(m.emissive, m.alphaCutoff);
-  uint32_t flags = 0;
-  if (m.unlit || m.effect == "unlit") flags |= kFlagUnlit;
-  g.flags[0] = flags;
+  g.Kd = glm::vec4(shading::diffuseConstant(cdiff), m.alphaCutoff);
+  g.Ks = glm::vec4(shading::specularConstant(m.specular, m.shininess), m.shininess);
+  g.Ka = glm::vec4(ambient * cdiff, 0.0f);
+  g.emissive = glm::vec4(m.emissive, 0.0f);
   return g;
 }
 
@@ -85,13 +100,17 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     PlannedDraw d;
     d.mesh = object.mesh;
     d.effect = effectFor(m);
-    d.material = materialRecord(m);
+    d.material = materialRecord(m, scene.ambient);
     if (meshColors[object.mesh] < 0) meshColors[object.mesh] = hasVertexColors(scene.meshes[object.mesh]);
     d.variant.shadingFrequency = int(m.shading);
     d.variant.vertexColor = meshColors[object.mesh];
     d.variant.lightCount = int(plan.lights.size());
     d.variant.alphaMask = m.alphaMode == scene::AlphaMode::Mask;
+    d.variant.alphaBlend = m.alphaMode == scene::AlphaMode::Blend;
     d.variant.doubleSided = m.doubleSided;
+    d.variant.unlit = m.unlit || m.effect == "unlit";
+    d.variant.orthographic = plan.camera.orthographic;
+    d.variant.normalMatrix = !std::all_of(object.transforms.begin(), object.transforms.end(), rotationWithUniformScale);
     auto state = effectState(user, d.effect);
     if (!state) return state.error();
     d.desc = *state;
@@ -110,14 +129,14 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     const auto& mesh = scene.meshes[object.mesh];
     const glm::vec3 localCenter = 0.5f * (mesh.boundsMin + mesh.boundsMax);
     const bool splitInstances = options.drawPerObject || m.alphaMode == scene::AlphaMode::Blend;
-    d.firstInstance = uint32_t(plan.objects.size());
+    d.firstInstance = uint32_t(plan.instances.size());
     d.instanceCount = uint32_t(object.transforms.size());
     for (size_t i = 0; i < object.transforms.size(); ++i) {
       const glm::mat4& model = object.transforms[i];
-      plan.objects.push_back(objectRecord(model));
+      plan.instances.push_back(instanceRecord(model));
       if (!splitInstances) continue;
       PlannedDraw one = d;
-      one.firstInstance = uint32_t(plan.objects.size() - 1);
+      one.firstInstance = uint32_t(plan.instances.size() - 1);
       one.instanceCount = 1;
       if (m.alphaMode == scene::AlphaMode::Blend) {
         const glm::vec4 viewPos = plan.camera.view * model * glm::vec4(localCenter, 1.0f);

@@ -23,9 +23,13 @@ struct ShaderVariant {
   int32_t lightCount = 1;       // the sum over lights is unrolled for this count
   int32_t alphaMask = 0;        // alpha mode "mask": the pixel shader may discard
   int32_t doubleSided = 0;      // back faces are drawn, shaded with the flipped normal
+  int32_t unlit = 0;            // L_o = base colour (KHR_materials_unlit)
+  int32_t orthographic = 0;     // the camera is orthographic: v is constant
+  int32_t normalMatrix = 1;     // some instance has non-uniform scale or shear (else mat3(model) serves)
+  int32_t alphaBlend = 0;       // alpha mode "blend": alpha is written (else 1)
   bool operator==(const ShaderVariant&) const = default;
 };
-inline constexpr int kShaderVariantConstants = 5;
+inline constexpr int kShaderVariantConstants = 9;
 static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
 
 struct PlannedDraw {
@@ -34,7 +38,7 @@ struct PlannedDraw {
   ShaderVariant variant;
   GpuMaterial material{}; // push constants
   gfx::PipelineDesc desc;   // the effect's state with alpha mode, sidedness, samples and formats applied
-  uint32_t firstInstance = 0; // index of the first object record
+  uint32_t firstInstance = 0; // index of the first instance record
   uint32_t instanceCount = 1;
 };
 
@@ -42,7 +46,7 @@ struct FramePlan {
   CameraSetup camera;
   GpuFrame frame{};
   std::vector<GpuLight> lights;
-  std::vector<GpuObject> objects;
+  std::vector<gfx::InstanceData> instances;
   std::vector<PlannedDraw> draws;
   glm::vec4 clear{0.0f};
 };

@@ -1,5 +1,6 @@
 #pragma once
-// C++ mirror of shaders/lib/interface.glsl (std140 frame block, std430 light and object records).
+// C++ mirror of shaders/lib/interface.glsl (std140 frame block, std430 lights, push-constant material).
+// Per-instance records are gfx::InstanceData (a vertex stream).
 // Change both together; the asserts catch size and offset drift on this side.
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
@@ -9,7 +10,6 @@
 
 namespace rtr::render {
 
-inline constexpr uint32_t kFlagUnlit = 1u; // RTR_FLAG_UNLIT
 
 struct GpuFrame {
   glm::mat4 view;
@@ -27,19 +27,14 @@ struct GpuLight {
 };
 static_assert(sizeof(GpuLight) == 32);
 
-struct GpuObject {
-  glm::mat4 model;
-  glm::mat4 normalMatrix;
-};
-static_assert(sizeof(GpuObject) == 128);
-
-// Push constants, one block per draw (the material).
+// Push constants, one block per draw: the material's per-model constants (note §5.5.1).
 struct GpuMaterial {
-  glm::vec4 baseColor;
-  glm::vec4 specular; // rgb c_spec, w shininess
-  glm::vec4 emissive; // rgb emission, w alpha cutoff
-  uint32_t flags[4];
+  glm::vec4 baseColor; // c_diff, alpha
+  glm::vec4 Kd;        // rgb K_d = c_diff/π, w alpha cutoff
+  glm::vec4 Ks;        // rgb K_s = (m+8)/(8π) c_spec, w m
+  glm::vec4 Ka;        // rgb ambient ⊗ c_diff
+  glm::vec4 emissive;  // rgb
 };
-static_assert(sizeof(GpuMaterial) == 64 && offsetof(GpuMaterial, flags) == 48);
+static_assert(sizeof(GpuMaterial) == 80);
 
 } // namespace rtr::render

@@ -27,8 +27,11 @@ struct PipelineKey {
   }
 };
 
+// A mesh on the GPU: one buffer holding each attribute as its own array (the vertex streams of
+// gfx/vertex.h, bindings 0..3), and the index buffer.
 struct MeshBuffers {
   vk::UniqueBuffer vertices, indices;
+  VkDeviceSize streamOffset[4] = {};
   uint32_t vertexCount = 0, indexCount = 0;
   VkIndexType indexType = VK_INDEX_TYPE_UINT32;
 };
@@ -45,7 +48,7 @@ public:
 
   vk::OffscreenTarget target_;
   std::vector<MeshBuffers> meshes_;
-  vk::UniqueBuffer frameUbo_, lightSsbo_, objectSsbo_;
+  vk::UniqueBuffer frameUbo_, lightUbo_, instances_;
   vk::UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   vk::UniqueCommandBuffer renderCmd_, readbackCmd_;
@@ -105,12 +108,11 @@ Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& 
   // One layout for every effect: the engine interface of shaders/lib/interface.glsl.
   const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // FrameBlock
+      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // LightBlock
   };
   VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = 3;
+  dci.bindingCount = 2;
   dci.pBindings = bindings;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   RTR_VK_CHECK(vkCreateDescriptorSetLayout(r->ctx_->device(), &dci, nullptr, &setLayout));
@@ -153,7 +155,7 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
   int32_t constants[kShaderVariantConstants];
   std::memcpy(constants, &draw.variant, sizeof constants);
   for (int id = 0; id < kShaderVariantConstants; ++id) info.specialization.push_back({uint32_t(id), constants[id]});
-  info.vertexInput = vk::standardVertexInput(e.vertex);
+  info.vertexInput = vk::meshVertexInput(e.vertex);
   info.desc = draw.desc;
   info.layout = pipelineLayout_.get();
   auto p = vk::createGraphicsPipeline(*ctx_, info);
@@ -168,14 +170,30 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const auto& m = scene.meshes[i];
     auto& b = f.meshes_[i];
-    b.vertexCount = uint32_t(m.vertices.size());
+    const size_t n = m.vertices.size();
+    b.vertexCount = uint32_t(n);
     b.indexCount = uint32_t(m.indices.size());
-    if (m.vertices.empty()) continue;
-    b.vertices = vk::makeDeviceBuffer(*ctx_, m.vertices.data(), m.vertices.size() * sizeof(gfx::Vertex),
-                                      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "mesh '" + m.name + "' vertices");
+    if (n == 0) continue;
+    // Interleaved records -> one array per attribute (positions, normals, colours, uv0), in one buffer.
+    std::vector<uint8_t> soa(n * (12 + 12 + 16 + 8));
+    const VkDeviceSize sizes[4] = {12, 12, 16, 8};
+    VkDeviceSize offset = 0;
+    for (int s = 0; s < 4; ++s) {
+      b.streamOffset[s] = offset;
+      offset += sizes[s] * n;
+    }
+    for (size_t v = 0; v < n; ++v) {
+      const gfx::Vertex& x = m.vertices[v];
+      std::memcpy(&soa[b.streamOffset[0] + 12 * v], &x.position, 12);
+      std::memcpy(&soa[b.streamOffset[1] + 12 * v], &x.normal, 12);
+      std::memcpy(&soa[b.streamOffset[2] + 16 * v], &x.color, 16);
+      std::memcpy(&soa[b.streamOffset[3] + 8 * v], &x.uv0, 8);
+    }
+    b.vertices = vk::makeDeviceBuffer(*ctx_, soa.data(), soa.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                      "mesh '" + m.name + "' vertex streams");
     if (m.indices.empty()) continue;
     // 16-bit indices when every index fits: half the index traffic, as any engine would do.
-    if (m.vertices.size() <= 65536) {
+    if (n <= 65536) {
       std::vector<uint16_t> small(m.indices.begin(), m.indices.end());
       b.indexType = VK_INDEX_TYPE_UINT16;
       b.indices = vk::makeDeviceBuffer(*ctx_, small.data(), small.size() * sizeof(uint16_t),
@@ -194,15 +212,15 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
     return b;
   };
   f.frameUbo_ = hostBuffer(&plan.frame, sizeof plan.frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame block");
-  f.lightSsbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                            "lights");
-  f.objectSsbo_ = hostBuffer(plan.objects.data(), plan.objects.size() * sizeof(GpuObject),
-                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "objects");
+  f.lightUbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                           "lights");
+  f.instances_ = hostBuffer(plan.instances.data(), plan.instances.size() * sizeof(gfx::InstanceData),
+                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
 
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}};
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}};
   VkDescriptorPoolCreateInfo pci = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 1;
-  pci.poolSizeCount = 2;
+  pci.poolSizeCount = 1;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   RTR_VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pci, nullptr, &pool));
@@ -214,19 +232,17 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
   ai.pSetLayouts = &setLayout_.get();
   RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, &f.set_));
 
-  VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE},
-                                    {f.lightSsbo_->buffer, 0, VK_WHOLE_SIZE},
-                                    {f.objectSsbo_->buffer, 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[3];
-  for (uint32_t i = 0; i < 3; ++i) {
+  VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE}, {f.lightUbo_->buffer, 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[2];
+  for (uint32_t i = 0; i < 2; ++i) {
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[i].dstSet = f.set_;
     writes[i].dstBinding = i;
     writes[i].descriptorCount = 1;
-    writes[i].descriptorType = i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     writes[i].pBufferInfo = &infos[i];
   }
-  vkUpdateDescriptorSets(ctx_->device(), 3, writes, 0, nullptr);
+  vkUpdateDescriptorSets(ctx_->device(), 2, writes, 0, nullptr);
 }
 
 Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene& scene, const FrameOptions& options) {
@@ -261,6 +277,8 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
   f->target_.begin(cmd, plan->clear);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0, nullptr);
+  const VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, gfx::kInstanceBinding, 1, &f->instances_->buffer, &zero);
   VkPipeline bound = VK_NULL_HANDLE;
   int boundMesh = -1;
   const GpuMaterial* boundMaterial = nullptr;
@@ -276,8 +294,9 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
       boundMaterial = &d.material;
     }
     if (d.mesh != boundMesh) {
-      VkDeviceSize offset = 0;
-      vkCmdBindVertexBuffers(cmd, 0, 1, &mesh.vertices->buffer, &offset);
+      const VkBuffer buffers[4] = {mesh.vertices->buffer, mesh.vertices->buffer, mesh.vertices->buffer,
+                                   mesh.vertices->buffer};
+      vkCmdBindVertexBuffers(cmd, 0, 4, buffers, mesh.streamOffset);
       if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, mesh.indexType);
       boundMesh = d.mesh;
     }

@@ -6,6 +6,7 @@
 #include "vk/spirv_inputs.h"
 
 #include <array>
+#include <set>
 
 namespace rtr::vk {
 namespace {
@@ -29,18 +30,17 @@ bool usesDualSource(gfx::BlendFactor f) {
 
 } // namespace
 
-VertexInput standardVertexInput(std::span<const uint32_t> vertexSpirv) {
-  const VkVertexInputAttributeDescription all[] = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, position))},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(gfx::Vertex, normal))},
-      {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(offsetof(gfx::Vertex, color))},
-      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(gfx::Vertex, uv0))},
-  };
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv) {
   const std::set<uint32_t> used = spirvInputLocations(vertexSpirv);
   VertexInput in;
-  in.bindings.push_back({0, sizeof(gfx::Vertex), VK_VERTEX_INPUT_RATE_VERTEX});
-  for (const auto& a : all)
-    if (used.count(a.location)) in.attributes.push_back(a);
+  std::set<uint32_t> bindings;
+  for (const auto& st : gfx::kVertexStreams) {
+    if (!used.count(st.location)) continue;
+    in.attributes.push_back({st.location, st.binding, toVk(kVertexFormat, st.format), st.offset});
+    if (bindings.insert(st.binding).second)
+      in.bindings.push_back(
+          {st.binding, st.stride, st.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
+  }
   return in;
 }
 

@@ -29,9 +29,9 @@ struct VertexInput {
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
 };
-// gfx::Vertex at binding 0 (locations 0 position, 1 normal, 2 colour, 3 uv0), restricted to the locations the
-// vertex shader declares.
-VertexInput standardVertexInput(std::span<const uint32_t> vertexSpirv);
+// The engine's vertex streams (gfx::kVertexStreams) restricted to the locations the vertex shader declares;
+// each binding appears once, and only if one of its locations is used.
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv);
 
 struct GraphicsPipelineInfo {
   std::vector<ShaderStage> stages;

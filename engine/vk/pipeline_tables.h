@@ -2,6 +2,7 @@
 // gfx enums -> Vulkan enums. One constexpr table per enum, in enum order, its size checked against
 // the enum's Count so that adding an enumerator without a translation fails to compile.
 #include "gfx/pipeline_desc.h"
+#include "gfx/vertex.h"
 
 #include <vulkan/vulkan.h>
 
@@ -68,6 +69,10 @@ static_assert(std::size(kColorFormat) == size_t(gfx::ColorFormat::Count));
 
 inline constexpr VkFormat kDepthFormat[] = {VK_FORMAT_UNDEFINED, VK_FORMAT_D32_SFLOAT, VK_FORMAT_D32_SFLOAT_S8_UINT};
 static_assert(std::size(kDepthFormat) == size_t(gfx::DepthFormat::Count));
+
+inline constexpr VkFormat kVertexFormat[] = {VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT,
+                                             VK_FORMAT_R32G32B32A32_SFLOAT};
+static_assert(std::size(kVertexFormat) == size_t(gfx::VertexFormat::Count));
 
 template <class Table, class E>
 constexpr auto toVk(const Table& table, E e) {

@@ -8,33 +8,26 @@ struct LightData {
   vec4 irradiance; // rgb: E_L
 };
 
-struct ObjectData {
-  mat4 model;        // model -> world (note §2.3.1)
-  mat4 normalMatrix; // transpose of the inverse of the model's upper 3x3 (note §4.1.7), in a mat4
-};
-
-// Per draw: the material's constants. Push constants are uniform across the draw, so the pixel shader
-// reads them like literals (no per-fragment memory traffic); one instanced draw shares one material.
+// Per draw: the material's per-model constants (note §5.5.1), computed by the application with the same
+// shading library (diffuseConstant, specularConstant). Push constants are uniform across the draw; one
+// instanced draw shares one material. Vertex colours (when present) scale c_diff, hence K_d and K_a.
 layout(push_constant, std430) uniform MaterialBlock {
-  vec4 baseColor; // c_diff and alpha (linear)
-  vec4 specular;  // rgb: c_spec, w: shininess m
-  vec4 emissive;  // rgb: emitted radiance, w: alpha cutoff (mask mode)
-  uvec4 flags;    // x: RTR_FLAG_* bits
+  vec4 baseColor; // c_diff and alpha (linear): unlit colour, alpha
+  vec4 Kd;        // rgb: K_d = c_diff / π; w: alpha cutoff (mask mode)
+  vec4 Ks;        // rgb: K_s = (m+8)/(8π) c_spec; w: shininess m
+  vec4 Ka;        // rgb: ambient ⊗ c_diff (per model and frame)
+  vec4 emissive;  // rgb: emitted radiance
 } material;
-
-const uint RTR_FLAG_UNLIT = 1u; // L_o = base colour (KHR_materials_unlit)
 
 layout(set = 0, binding = 0, std140) uniform FrameBlock {
   mat4 view;
   mat4 proj;
   mat4 viewProj;
   vec4 eye;     // world eye position (w = 1) or direction toward the viewer (w = 0, orthographic)
-  vec4 ambient; // rgb: ambient term, L_o += ambient ⊗ c_diff
+  vec4 ambient; // rgb: ambient term, L_o += ambient ⊗ c_diff (folded into material.Ka per draw)
   uvec4 counts; // x: number of lights (equal to kLightCount)
 } frame;
 
-layout(set = 0, binding = 1, std430) readonly buffer LightBuffer { LightData lights[]; };
-layout(set = 0, binding = 2, std430) readonly buffer ObjectBuffer { ObjectData objects[]; };
 
 // Where the shading equation is evaluated (note §2.3.2): a specialization constant, so each frequency is
 // static flow control (§3.2) compiled into its own pipeline. 0 = flat (per primitive, geometry shader),
@@ -50,14 +43,30 @@ layout(constant_id = 2) const int kLightCount = 1;
 layout(constant_id = 3) const bool kAlphaMask = false;
 // Double-sided materials flip the normal of back faces (single-sided ones cull them).
 layout(constant_id = 4) const bool kDoubleSided = false;
+// Unlit (KHR_materials_unlit): L_o = base colour.
+layout(constant_id = 5) const bool kUnlit = false;
+// Orthographic camera: the eye is at infinity, v is constant (frame.eye.xyz).
+layout(constant_id = 6) const bool kOrthographic = false;
+// Some instance of the draw has non-uniform scale or shear: normals need the normal matrix (§4.1.7).
+layout(constant_id = 7) const bool kNormalMatrix = true;
+// Alpha mode "blend": the pixel's alpha is its opacity for the merger's "over" (§5.7). Opaque and masked
+// surfaces store alpha 1 (glTF 2.0 §3.9.4), so their alpha never leaks into the image.
+layout(constant_id = 8) const bool kAlphaBlend = false;
 
-// Sum over all lights plus ambient and emission (note §5.5.1).
-vec3 shadeAllLights(vec3 P, vec3 n, vec3 cdiff) {
-  vec3 v = viewVector(frame.eye, P);
-  vec3 Lo = material.emissive.rgb + frame.ambient.rgb * cdiff;
+// The directional lights (note §5.2), a uniform block sized by the light count: uniform loads are the
+// cheapest memory reads a pixel shader has (on lavapipe a storage buffer here costs ~10 % of the frame).
+layout(set = 0, binding = 1, std140) uniform LightBlock { LightData lights[kLightCount]; };
+
+// The sum over all lights plus ambient and emission (note §5.5.1):
+//   L_o = emissive + K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
+// where c_v is the vertex colour (white without one).
+vec3 shadeAllLights(vec3 P, vec3 n, vec3 vertexColor) {
+  vec3 v = viewVector(vec4(frame.eye.xyz, kOrthographic ? 0.0 : 1.0), P); // folds away per variant
+  vec3 Kd = material.Kd.rgb * vertexColor;
+  vec3 Lo = material.emissive.rgb + material.Ka.rgb * vertexColor;
   for (int k = 0; k < kLightCount; ++k)
-    Lo += blinnPhongDirectional(n, v, lights[k].toLight.xyz, lights[k].irradiance.rgb, cdiff, material.specular.rgb,
-                                material.specular.w);
+    Lo += blinnPhongDirectional(n, v, lights[k].toLight.xyz, lights[k].irradiance.rgb, Kd, material.Ks.rgb,
+                                material.Ks.w);
   return Lo;
 }
 

@@ -7,16 +7,20 @@
 
 const float RTR_PI = 3.14159265358979f;
 
+// Per-model constants (note §5.5.1): evaluated once per model in the application, not per pixel.
+//   K_d = c_diff / π              K_s = (m + 8) / (8π) · c_spec
+vec3 diffuseConstant(vec3 cdiff) { return cdiff / RTR_PI; }
+vec3 specularConstant(vec3 cspec, float m) { return ((m + 8.0f) / (8.0f * RTR_PI)) * cspec; }
+
 // Outgoing radiance from one directional light (note §5.5), with the note's erratum fixed: the light term
 // is E_L cos θ_i and the exponent m belongs to cos θ_h only:
-//   L_o = (c_diff/π + (m+8)/(8π) cos^m θ_h c_spec) ⊗ E_L cos θ_i
+//   L_o = (K_d + K_s cos^m θ_h) ⊗ E_L cos θ_i
 // n, v, l are unit vectors: surface normal, toward the viewer, toward the light.
-vec3 blinnPhongDirectional(vec3 n, vec3 v, vec3 l, vec3 irradiance, vec3 cdiff, vec3 cspec, float m) {
+vec3 blinnPhongDirectional(vec3 n, vec3 v, vec3 l, vec3 irradiance, vec3 Kd, vec3 Ks, float m) {
   float cosThetaI = max(dot(n, l), 0.0f);
   vec3 h = normalize(l + v);
   float cosThetaH = max(dot(n, h), 0.0f);
-  vec3 brdf = cdiff / RTR_PI + ((m + 8.0f) / (8.0f * RTR_PI)) * pow(cosThetaH, m) * cspec;
-  return brdf * irradiance * cosThetaI;
+  return (Kd + Ks * pow(cosThetaH, m)) * irradiance * cosThetaI;
 }
 
 // The view vector v: toward the eye for a perspective camera (eye.w = 1); for an orthographic camera the

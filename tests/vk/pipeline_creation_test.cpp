@@ -54,16 +54,15 @@ protected:
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorSetLayoutBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // FrameBlock
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}, // LightBuffer
-        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}, // ObjectBuffer
+        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // LightBlock
     };
     VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dci.bindingCount = 3;
+    dci.bindingCount = 2;
     dci.pBindings = bindings;
     VkDescriptorSetLayout set = VK_NULL_HANDLE;
     RTR_VK_CHECK(vkCreateDescriptorSetLayout(ctx().device(), &dci, nullptr, &set));
     setLayout_ = UniqueDescriptorSetLayout(ctx(), set);
-    const VkPushConstantRange material = {stages, 0, 64}; // MaterialBlock: 4 x vec4
+    const VkPushConstantRange material = {stages, 0, 80}; // MaterialBlock: 5 x vec4
     VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pci.setLayoutCount = 1;
     pci.pSetLayouts = &setLayout_.get();
@@ -129,7 +128,7 @@ protected:
     else
       i.stages.push_back(
           {VK_SHADER_STAGE_FRAGMENT_BIT, shaders::builtinSpirv("lit.frag.glsl"), "lit.frag.glsl"});
-    i.vertexInput = standardVertexInput(vert);
+    i.vertexInput = meshVertexInput(vert);
     i.desc = d;
     i.layout = layout_.get();
     i.name = label;

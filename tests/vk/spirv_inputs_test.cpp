@@ -18,10 +18,11 @@ namespace {
 
 using Locations = std::set<uint32_t>;
 
-TEST(SpirvInputs, BuiltinLitVertexShaderReadsPositionNormalColour) {
+TEST(SpirvInputs, BuiltinLitVertexShaderReadsPositionNormalColourAndInstanceStreams) {
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u) << "built-in lit.vert.glsl is missing";
-  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2}));
+  // Attributes 0..2, the model matrix (mat4: locations 4..7) and the normal matrix (mat3: 8..10).
+  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2, 4, 5, 6, 7, 8, 9, 10}));
 }
 
 TEST(SpirvInputs, OutputsAndBuiltinsAreNotInputs) {
@@ -130,7 +131,7 @@ TEST(SpirvInputsDeathTest, TheGuardPageFaultsOnTheFirstWordPastTheEnd) {
 TEST(SpirvInputs, EveryTruncationOfTheBuiltinShaderStaysInBounds) {
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u);
-  const Locations full = {0, 1, 2};
+  const Locations full = {0, 1, 2, 4, 5, 6, 7, 8, 9, 10};
   for (size_t n = 0; n <= words.size(); ++n) {
     GuardedWords g(words.first(n));
     ASSERT_TRUE(g.ok());
