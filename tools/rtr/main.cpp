@@ -1,5 +1,6 @@
 // rtr: the command-line front end. Each subcommand lives in its own cmd_*.cpp.
 #include "cmd_bench.h"
+#include "cmd_diff.h"
 #include "cmd_render.h"
 #include "common.h"
 
@@ -15,6 +16,8 @@ int main(int argc, char** argv) {
   CLI::App* renderCmd = addRenderCommand(app, render);
   BenchArgs bench;
   CLI::App* benchCmd = addBenchCommand(app, bench);
+  DiffArgs diff;
+  CLI::App* diffCmd = addDiffCommand(app, diff);
 
   try {
     app.parse(argc, argv);
@@ -31,5 +34,6 @@ int main(int argc, char** argv) {
   }
   if (renderCmd->parsed()) return runRender(render);
   if (benchCmd->parsed()) return runBench(bench);
+  if (diffCmd->parsed()) return runDiff(diff);
   return kExitBadInput;
 }
