@@ -27,6 +27,7 @@ target_link_libraries(rtr_testsupport PUBLIC rtr_core GTest::gtest)
 
 rtr_add_test_folder(core rtr_core)
 rtr_add_test_folder(gfx rtr_gfx)
+rtr_add_test_folder(reference rtr_reference)
 rtr_add_test_folder(shader rtr_shader)
 rtr_add_test_folder(scene rtr_scene nlohmann_json::nlohmann_json)
 rtr_add_test_folder(vk rtr_vk rtr_builtin_shaders)

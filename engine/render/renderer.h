@@ -45,6 +45,7 @@ struct DeviceInfo {
 };
 
 // A frame recorded once: submit() runs it and waits (the bench's "frame"); readback() copies the result.
+// A RecordedFrame uses its Renderer's device: destroy it before the Renderer.
 class RecordedFrame {
 public:
   virtual ~RecordedFrame() = default;
