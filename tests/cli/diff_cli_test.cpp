@@ -24,7 +24,7 @@ Image gradient(int w, int h) {
 class DiffCli : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir_ = scratchDir("diff");
+    dir_ = scratchDir(std::string("diff-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     Image a = gradient(16, 16);
     ASSERT_TRUE(writeImage(dir_ / "a.png", a).ok());
     Image b = a;

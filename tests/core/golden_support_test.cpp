@@ -32,8 +32,11 @@ protected:
   void SetUp() override {
     if (const char* v = std::getenv("RTR_SOURCE_DIR")) saved_ = v;
     if (const char* v = std::getenv("RTR_UPDATE_GOLDEN")) savedUpdate_ = v;
-    fakeSource_ = rtr::test::testOutputDir() / "core-golden" / "src";
-    fs::remove_all(rtr::test::testOutputDir() / "core-golden");
+    // Each test its own tree and golden name: ctest runs these tests in parallel processes.
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    name_ = "core-golden-" + test + "/g";
+    fakeSource_ = rtr::test::testOutputDir() / ("core-golden-" + test) / "src";
+    fs::remove_all(rtr::test::testOutputDir() / ("core-golden-" + test));
     fs::create_directories(fakeSource_ / "tests" / "golden");
     ::setenv("RTR_SOURCE_DIR", fakeSource_.c_str(), 1);
     ::unsetenv("RTR_UPDATE_GOLDEN");
@@ -47,67 +50,68 @@ protected:
       ::unsetenv("RTR_UPDATE_GOLDEN");
     else
       ::setenv("RTR_UPDATE_GOLDEN", savedUpdate_.c_str(), 1);
-    for (const char* suffix : {".actual.png", ".diff.png"}) fs::remove(out("core-golden/g") += suffix);
+    for (const char* suffix : {".actual.png", ".diff.png"}) fs::remove(out(name_) += suffix);
   }
   fs::path golden(const std::string& ext) const {
-    return fakeSource_ / "tests/golden" / ("core-golden/g" + ext);
+    return fakeSource_ / "tests/golden" / (name_ + ext);
   }
   static fs::path out(const std::string& name) { return rtr::test::testOutputDir() / name; }
 
   fs::path fakeSource_;
+  std::string name_;
   std::string saved_, savedUpdate_;
 };
 
 } // namespace
 
 TEST_F(GoldenSupport, MissingGoldenFailsAndWritesTheActualImage) {
-  const auto r = rtr::test::matchesGolden(gradient(16, 8), "core-golden/g");
+  const auto r = rtr::test::matchesGolden(gradient(16, 8), name_);
   EXPECT_FALSE(r);
   EXPECT_NE(
-      std::string(r.message()).find("missing golden tests/golden/core-golden/g.png; run RTR_UPDATE_GOLDEN=1"),
+      std::string(r.message()).find("missing golden tests/golden/" + name_ + ".png; run RTR_UPDATE_GOLDEN=1"),
       std::string::npos)
       << r.message();
-  auto written = rtr::readImage(out("core-golden/g.actual.png"));
+  auto written = rtr::readImage(out(name_ + ".actual.png"));
   ASSERT_TRUE(written.ok()) << written.error().message;
   EXPECT_EQ(written->u8, gradient(16, 8).u8);
 }
 
 TEST_F(GoldenSupport, UpdateRecordsThenMatchWritesNothing) {
   ::setenv("RTR_UPDATE_GOLDEN", "1", 1);
-  EXPECT_TRUE(rtr::test::matchesGolden(gradient(16, 8), "core-golden/g", {}, "device \"lavapipe\""));
+  EXPECT_TRUE(rtr::test::matchesGolden(gradient(16, 8), name_, {}, "device \"lavapipe\""));
   ::unsetenv("RTR_UPDATE_GOLDEN");
   ASSERT_TRUE(fs::exists(golden(".png")));
   std::ifstream json(golden(".json"));
   const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"provenance\": \"device \\\"lavapipe\\\"\""), std::string::npos) << text;
 
-  EXPECT_TRUE(rtr::test::matchesGolden(gradient(16, 8), "core-golden/g"));
-  EXPECT_FALSE(fs::exists(out("core-golden/g.actual.png")));
-  EXPECT_FALSE(fs::exists(out("core-golden/g.diff.png")));
+  EXPECT_TRUE(rtr::test::matchesGolden(gradient(16, 8), name_));
+  EXPECT_FALSE(fs::exists(out(name_ + ".actual.png")));
+  EXPECT_FALSE(fs::exists(out(name_ + ".diff.png")));
 }
 
 TEST_F(GoldenSupport, MismatchFailsWithStatsAndWritesActualAndDiff) {
   ::setenv("RTR_UPDATE_GOLDEN", "1", 1);
-  ASSERT_TRUE(rtr::test::matchesGolden(gradient(16, 8), "core-golden/g"));
+  ASSERT_TRUE(rtr::test::matchesGolden(gradient(16, 8), name_));
   ::unsetenv("RTR_UPDATE_GOLDEN");
   Image changed = gradient(16, 8);
   changed.u8[changed.index(3, 3, 2)] += 3; // one pixel of 128 over 2/255 = 0.78% > 0.1%
-  const auto r = rtr::test::matchesGolden(changed, "core-golden/g");
+  const auto r = rtr::test::matchesGolden(changed, name_);
   EXPECT_FALSE(r);
   EXPECT_NE(std::string(r.message()).find("over=1 (0.7812%)"), std::string::npos) << r.message();
-  EXPECT_TRUE(fs::exists(out("core-golden/g.actual.png")));
-  EXPECT_TRUE(fs::exists(out("core-golden/g.diff.png")));
+  EXPECT_TRUE(fs::exists(out(name_ + ".actual.png")));
+  EXPECT_TRUE(fs::exists(out(name_ + ".diff.png")));
   // The same change passes under a rule that allows one pixel in a hundred.
-  EXPECT_TRUE(rtr::test::matchesGolden(changed, "core-golden/g", {2.0 / 255, 0.01}));
+  EXPECT_TRUE(rtr::test::matchesGolden(changed, name_, {2.0 / 255, 0.01}));
 }
 
 TEST_F(GoldenSupport, FloatImagesAreComparedAsThePngStoresThem) {
   Image f = Image::makeF32(4, 4);
   for (size_t i = 0; i < f.f32.size(); ++i) f.f32[i] = float(i % 7) / 6.0f;
   ::setenv("RTR_UPDATE_GOLDEN", "1", 1);
-  ASSERT_TRUE(rtr::test::matchesGolden(f, "core-golden/g"));
+  ASSERT_TRUE(rtr::test::matchesGolden(f, name_));
   ::unsetenv("RTR_UPDATE_GOLDEN");
-  EXPECT_TRUE(rtr::test::matchesGolden(f, "core-golden/g", {0.0, 0.0}));
+  EXPECT_TRUE(rtr::test::matchesGolden(f, name_, {0.0, 0.0}));
 }
 
 TEST(ImageChecks, FlatImagesLookBlankGradientsDoNot) {
