@@ -65,17 +65,22 @@ TEST(RenderCli, NoRuntimeDirIsQuiet) {
   EXPECT_TRUE(r.err.empty()) << "stderr without XDG_RUNTIME_DIR: " << r.err;
 }
 
+// ok.json: a cube whose material is the effect fx.json, a pass-through vertex shader and `fragment`.
+void writeCubeWithEffect(const std::filesystem::path& dir, const std::string& fragment) {
+  writeText(dir / "v.vert.glsl", "#version 450\nlayout(location = 0) in vec3 p;\n"
+                                 "void main() { gl_Position = vec4(p, 1.0); }\n");
+  writeText(dir / "f.frag.glsl", fragment);
+  writeText(dir / "fx.json", R"({ "vertex": "v.vert.glsl", "fragment": "f.frag.glsl" })");
+  writeText(dir / "ok.json", R"({ "materials": { "m": { "effect": "fx.json" } },
+                                  "objects": [ { "mesh": { "type": "cube" }, "material": "m" } ] })");
+}
+
 // A user effect whose pixel shader reads an input the vertex shader never writes: only the validation
 // layer sees it. With --validate the command must fail, show the message, and write nothing.
 TEST(RenderCli, ValidationMessageFailsTheCommand) {
   const auto dir = scratchDir("render-validation");
-  writeText(dir / "v.vert.glsl", "#version 450\nlayout(location = 0) in vec3 p;\n"
-                                 "void main() { gl_Position = vec4(p, 1.0); }\n");
-  writeText(dir / "f.frag.glsl", "#version 450\nlayout(location = 5) in vec4 never;\n"
-                                 "layout(location = 0) out vec4 c;\nvoid main() { c = never; }\n");
-  writeText(dir / "fx.json", R"({ "vertex": "v.vert.glsl", "fragment": "f.frag.glsl" })");
-  writeText(dir / "ok.json", R"({ "materials": { "m": { "effect": "fx.json" } },
-                                  "objects": [ { "mesh": { "type": "cube" }, "material": "m" } ] })");
+  writeCubeWithEffect(dir, "#version 450\nlayout(location = 5) in vec4 never;\n"
+                           "layout(location = 0) out vec4 c;\nvoid main() { c = never; }\n");
   CliRun r = runCli(renderArgs(dir, {"--validate"}));
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("validation error"), std::string::npos) << r.err;
@@ -85,13 +90,8 @@ TEST(RenderCli, ValidationMessageFailsTheCommand) {
 
 TEST(RenderCli, ShaderCompileErrorNamesFileLineColumn) {
   const auto dir = scratchDir("render-shader-error");
-  writeText(dir / "v.vert.glsl", "#version 450\nlayout(location = 0) in vec3 p;\n"
-                                 "void main() { gl_Position = vec4(p, 1.0); }\n");
-  writeText(dir / "f.frag.glsl", "#version 450\nlayout(location = 0) out vec4 c;\n"
-                                 "void main() {\n  c = vec4(undefinedThing);\n}\n");
-  writeText(dir / "fx.json", R"({ "vertex": "v.vert.glsl", "fragment": "f.frag.glsl" })");
-  writeText(dir / "ok.json", R"({ "materials": { "m": { "effect": "fx.json" } },
-                                  "objects": [ { "mesh": { "type": "cube" }, "material": "m" } ] })");
+  writeCubeWithEffect(dir, "#version 450\nlayout(location = 0) out vec4 c;\n"
+                           "void main() {\n  c = vec4(undefinedThing);\n}\n");
   CliRun r = runCli(renderArgs(dir));
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("f.frag.glsl:4:"), std::string::npos) << r.err;
