@@ -8,6 +8,10 @@
 #include <glm/vec4.hpp>
 
 namespace rtr::shading {
+// GLSL has no `inline`: the functions get internal linkage instead, one copy per translation unit that
+// uses them (they are small and meant to be inlined anyway).
+namespace {
 using namespace glm;
 #include "lib/shading.glsl"
+} // namespace
 } // namespace rtr::shading

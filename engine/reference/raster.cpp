@@ -7,15 +7,10 @@
 namespace rtr::ref {
 namespace {
 
+using Edge = TriangleSetup::Edge;
+
 // One edge in the positively oriented triangle: E(p) = dy*(px-ax) - dx*(py-ay) is > 0 inside, and is the
 // doubled area of (a, b, p), so E / area2 is the barycentric weight of the vertex opposite the edge.
-struct Edge {
-  int64_t ax, ay, dx, dy;
-  int64_t bias; // 0 for a top or left edge (ties covered), -1 otherwise (ties not covered)
-
-  int64_t eval(int64_t px, int64_t py) const { return dy * (px - ax) - dx * (py - ay); }
-};
-
 Edge makeEdge(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
   Edge e{ax, ay, bx - ax, by - ay, -1};
   // With positive Vulkan area (counter-clockwise on a y-down screen) the interior lies to the right of a
@@ -24,6 +19,10 @@ Edge makeEdge(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
   const bool top = e.dy == 0 && e.dx < 0;
   if (left || top) e.bias = 0;
   return e;
+}
+
+int64_t eval(const Edge& e, int64_t px, int64_t py) {
+  return e.dy * (px - e.ax) - e.dx * (py - e.ay);
 }
 
 bool faceCulled(gfx::CullMode cull, bool frontFacing) {
@@ -46,38 +45,52 @@ bool inGuard(const RasterVertex& v) {
   return std::fabs(v.x) <= kGuardPixels && std::fabs(v.y) <= kGuardPixels && std::isfinite(v.z);
 }
 
-struct Setup {
-  std::array<Edge, 3> edge; // edge[k] is opposite vertex order[k]
-  std::array<int, 3> order; // original vertex index of each oriented vertex
-  std::array<double, 3> z;  // z of order[k]
-  double area2 = 0.0;       // doubled area, > 0
+bool badTarget(const RasterTarget& t) {
+  return t.width == 0 || t.height == 0 || t.width > kMaxTargetSize || t.height > kMaxTargetSize ||
+         (t.samples != 1 && t.samples != 4);
+}
+
+// Edge values at one pixel centre, stepped incrementally; sample s of that pixel adds sampleOff[k][s].
+struct Stepper {
+  std::array<int64_t, 3> stepX;                    // per pixel
+  std::array<std::array<int64_t, 4>, 3> sampleOff; // sample position minus centre, per edge
+  std::array<int64_t, 3> bias;
+  uint32_t samples;
+  SampleOffset off[4];
+
+  explicit Stepper(const TriangleSetup& s) : samples(s.samples) {
+    for (int si = 0; si < 4; ++si) off[si] = s.samples == 1 ? kSample1x : kSamples4x[si];
+    for (int k = 0; k < 3; ++k) {
+      const Edge& e = s.edge[k];
+      stepX[k] = e.dy * kSubPixelOne;
+      bias[k] = e.bias;
+      for (uint32_t si = 0; si < samples; ++si)
+        sampleOff[k][si] = e.dy * (off[si].x - kSubPixelOne / 2) - e.dx * (off[si].y - kSubPixelOne / 2);
+    }
+  }
+
+  uint8_t coverage(const std::array<int64_t, 3>& c) const {
+    uint8_t mask = 0;
+    for (uint32_t si = 0; si < samples; ++si) {
+      const bool in = c[0] + sampleOff[0][si] + bias[0] >= 0 && c[1] + sampleOff[1][si] + bias[1] >= 0 &&
+                      c[2] + sampleOff[2][si] + bias[2] >= 0;
+      mask |= static_cast<uint8_t>(in ? 1u << si : 0u);
+    }
+    return mask;
+  }
 };
 
-void shadePixel(const Setup& s, const RasterTarget& t, int64_t px, int64_t py, RasterQuad& q, int i) {
-  // Barycentrics at the centre even for helpers: derivatives need them there.
-  const int64_t cx = px * kSubPixelOne + kSubPixelOne / 2, cy = py * kSubPixelOne + kSubPixelOne / 2;
+void finishPixel(const TriangleSetup& s, const Stepper& st, const std::array<int64_t, 3>& c, RasterQuad& q,
+                 int i) {
   for (int k = 0; k < 3; ++k)
-    q.bary[i][s.order[k]] = static_cast<float>(static_cast<double>(s.edge[k].eval(cx, cy)) / s.area2);
-  if (px >= t.width || py >= t.height) return; // outside the target: helper only
-
-  const uint32_t n = t.samples;
-  uint8_t mask = 0;
-  for (uint32_t si = 0; si < n; ++si) {
-    const SampleOffset o = n == 1 ? kSample1x : kSamples4x[si];
-    const int64_t sx = px * kSubPixelOne + o.x, sy = py * kSubPixelOne + o.y;
-    std::array<int64_t, 3> e;
-    bool inside = true;
-    for (int k = 0; k < 3; ++k) {
-      e[k] = s.edge[k].eval(sx, sy);
-      inside = inside && e[k] + s.edge[k].bias >= 0;
-    }
-    if (!inside) continue;
-    mask |= static_cast<uint8_t>(1u << si);
+    q.bary[i][s.order[k]] = static_cast<float>(static_cast<double>(c[k]) * s.invArea2);
+  const uint8_t mask = q.mask[i];
+  for (uint32_t si = 0; si < st.samples; ++si) {
+    if (!(mask & (1u << si))) continue;
     double z = 0.0;
-    for (int k = 0; k < 3; ++k) z += static_cast<double>(e[k]) * s.z[k];
+    for (int k = 0; k < 3; ++k) z += static_cast<double>(c[k] + st.sampleOff[k][si]) * s.z[k];
     q.depth[i][si] = static_cast<float>(z / s.area2);
   }
-  q.mask[i] = mask;
 }
 
 } // namespace
@@ -87,11 +100,9 @@ int64_t snapToSubPixel(float v) {
   return static_cast<int64_t>(std::nearbyint(static_cast<double>(v) * static_cast<double>(kSubPixelOne)));
 }
 
-RasterResult rasterizeTriangle(const std::array<RasterVertex, 3>& v, const RasterTarget& target,
-                               const RasterFaceState& face, std::vector<RasterQuad>& out) {
-  if (target.width == 0 || target.height == 0 || target.width > kMaxTargetSize ||
-      target.height > kMaxTargetSize || (target.samples != 1 && target.samples != 4))
-    return {RasterStatus::BadTarget, false};
+RasterResult setupTriangle(const std::array<RasterVertex, 3>& v, const RasterTarget& target,
+                           const RasterFaceState& face, TriangleSetup& s) {
+  if (badTarget(target)) return {RasterStatus::BadTarget, false};
   for (const RasterVertex& p : v)
     if (!inGuard(p)) return {RasterStatus::OutsideGuard, false};
 
@@ -106,30 +117,77 @@ RasterResult rasterizeTriangle(const std::array<RasterVertex, 3>& v, const Raste
   const bool frontFacing = face.front == gfx::FrontFace::CounterClockwise ? ccw : !ccw;
   if (faceCulled(face.cull, frontFacing)) return {RasterStatus::Culled, frontFacing};
 
-  Setup s;
   s.order = ccw ? std::array<int, 3>{0, 1, 2} : std::array<int, 3>{0, 2, 1};
   s.area2 = static_cast<double>(ccw ? area2 : -area2);
+  s.invArea2 = 1.0 / s.area2;
   for (int k = 0; k < 3; ++k) {
     const int a = s.order[(k + 1) % 3], b = s.order[(k + 2) % 3];
     s.edge[k] = makeEdge(x[a], y[a], x[b], y[b]);
     s.z[k] = static_cast<double>(v[s.order[k]].z);
   }
+  s.width = target.width, s.height = target.height, s.samples = target.samples;
+  s.frontFacing = frontFacing;
 
   // Pixels whose sample area [px, px+1) can meet the snapped bounding box; >> floors negative values.
   const int64_t w = target.width, h = target.height;
-  const int64_t px0 = std::max<int64_t>(*std::min_element(x.begin(), x.end()) >> kSubPixelBits, 0);
-  const int64_t py0 = std::max<int64_t>(*std::min_element(y.begin(), y.end()) >> kSubPixelBits, 0);
-  const int64_t px1 = std::min<int64_t>(*std::max_element(x.begin(), x.end()) >> kSubPixelBits, w - 1);
-  const int64_t py1 = std::min<int64_t>(*std::max_element(y.begin(), y.end()) >> kSubPixelBits, h - 1);
-  for (int64_t qy = py0 & ~int64_t{1}; qy <= py1; qy += 2) {
-    for (int64_t qx = px0 & ~int64_t{1}; qx <= px1; qx += 2) {
-      RasterQuad q;
-      q.x = static_cast<int32_t>(qx), q.y = static_cast<int32_t>(qy);
-      for (int i = 0; i < 4; ++i) shadePixel(s, target, qx + (i & 1), qy + (i >> 1), q, i);
-      if (q.mask[0] | q.mask[1] | q.mask[2] | q.mask[3]) out.push_back(q);
+  s.x0 = static_cast<int32_t>(std::max<int64_t>(*std::min_element(x.begin(), x.end()) >> kSubPixelBits, 0));
+  s.y0 = static_cast<int32_t>(std::max<int64_t>(*std::min_element(y.begin(), y.end()) >> kSubPixelBits, 0));
+  s.x1 =
+      static_cast<int32_t>(std::min<int64_t>(*std::max_element(x.begin(), x.end()) >> kSubPixelBits, w - 1));
+  s.y1 =
+      static_cast<int32_t>(std::min<int64_t>(*std::max_element(y.begin(), y.end()) >> kSubPixelBits, h - 1));
+  return {RasterStatus::Rasterized, frontFacing};
+}
+
+uint32_t traverseTriangle(const TriangleSetup& s, const PixelRect& rect, QuadSink sink, void* user) {
+  // Quads whose top-left pixel is in rect and whose pixels meet the bounding box.
+  const int32_t qx0 = std::max(s.x0 & ~1, rect.x0), qy0 = std::max(s.y0 & ~1, rect.y0);
+  const int32_t qx1 = std::min(s.x1, rect.x1 - 1), qy1 = std::min(s.y1, rect.y1 - 1);
+  if (qx0 > qx1 || qy0 > qy1) return 0;
+  const Stepper st(s);
+  const int64_t half = kSubPixelOne / 2;
+  uint32_t emitted = 0;
+  RasterQuad q;
+  for (int32_t qy = qy0; qy <= qy1; qy += 2) {
+    // Centre edge values of the quad's two pixel rows at its left column.
+    std::array<std::array<int64_t, 3>, 2> row;
+    for (int r = 0; r < 2; ++r)
+      for (int k = 0; k < 3; ++k)
+        row[r][k] =
+            eval(s.edge[k], int64_t{qx0} * kSubPixelOne + half, int64_t{qy + r} * kSubPixelOne + half);
+    for (int32_t qx = qx0; qx <= qx1; qx += 2) {
+      std::array<std::array<int64_t, 3>, 4> c;
+      for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) c[i][k] = row[i >> 1][k] + (i & 1) * st.stepX[k];
+      uint8_t any = 0;
+      for (int i = 0; i < 4; ++i) {
+        const int32_t px = qx + (i & 1), py = qy + (i >> 1);
+        // Outside the target: helper only.
+        q.mask[i] = (uint32_t(px) < s.width && uint32_t(py) < s.height) ? st.coverage(c[i]) : 0;
+        any |= q.mask[i];
+      }
+      for (int r = 0; r < 2; ++r)
+        for (int k = 0; k < 3; ++k) row[r][k] += 2 * st.stepX[k];
+      if (!any) continue;
+      q.x = qx, q.y = qy;
+      for (int i = 0; i < 4; ++i) finishPixel(s, st, c[i], q, i);
+      sink(user, q);
+      ++emitted;
     }
   }
-  return {RasterStatus::Rasterized, frontFacing};
+  return emitted;
+}
+
+RasterResult rasterizeTriangle(const std::array<RasterVertex, 3>& v, const RasterTarget& target,
+                               const RasterFaceState& face, std::vector<RasterQuad>& out) {
+  TriangleSetup s;
+  const RasterResult r = setupTriangle(v, target, face, s);
+  if (r.status != RasterStatus::Rasterized) return r;
+  const PixelRect all{0, 0, static_cast<int32_t>(target.width), static_cast<int32_t>(target.height)};
+  traverseTriangle(
+      s, all, [](void* u, const RasterQuad& q) { static_cast<std::vector<RasterQuad>*>(u)->push_back(q); },
+      &out);
+  return r;
 }
 
 } // namespace rtr::ref

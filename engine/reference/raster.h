@@ -22,10 +22,14 @@
 // - Screen-space barycentrics at each pixel centre (also for helper pixels and uncovered centres);
 //   perspective-correct interpolation is the caller's step (weight by 1/w_i and renormalise).
 //
+// - Setup once, traversal per rectangle: setupTriangle() snaps, culls and builds the edge functions;
+//   traverseTriangle() emits the quads inside one pixel rectangle (a bin/tile of the pipeline), so a
+//   triangle touching several tiles is set up once. Edge functions are stepped incrementally per pixel
+//   (exact: integer additions of the same values the direct evaluation gives).
+//
 // Does not implement (yet / here): clipping (the caller clips; vertices must lie inside the guard range
 // below, triangles outside it are rejected), depth clamp and bias, attribute interpolation (flat,
-// noperspective, perspective), centroid, lines and points, scissor, and speed (samples are evaluated
-// directly, no incremental or SIMD stepping).
+// noperspective, perspective), centroid, lines and points, scissor, and SIMD stepping.
 //
 // Guard range: |x|, |y| <= kGuardPixels (2^20 px), i.e. |fixed| <= 2^28. Then coordinate differences are
 // below 2^29, each edge-function product below 2^58 and their difference below 2^59 < 2^63, so every edge
@@ -87,10 +91,45 @@ struct RasterResult {
   bool frontFacing = false; // valid when status is Rasterized
 };
 
+// The result of triangle setup: everything traversal needs, no heap memory (bins copy it freely).
+struct TriangleSetup {
+  struct Edge {
+    int64_t ax, ay, dx, dy;
+    int64_t bias; // 0 for a top or left edge (ties covered), -1 otherwise
+  };
+  std::array<Edge, 3> edge{}; // edge[k] is opposite vertex order[k]
+  std::array<int, 3> order{}; // original vertex index of each oriented vertex
+  std::array<double, 3> z{};  // z of order[k]
+  double area2 = 0.0;         // doubled area of the snapped triangle, > 0
+  double invArea2 = 0.0;      // 1 / area2 (barycentrics)
+  int32_t x0 = 0, y0 = 0;     // pixel bounding box (inclusive), clamped to the target
+  int32_t x1 = -1, y1 = -1;
+  uint32_t width = 0, height = 0, samples = 1;
+  bool frontFacing = false;
+};
+
+// Pixel rectangle [x0, x1) x [y0, y1) of the target.
+struct PixelRect {
+  int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Receives quads; `user` is the caller's context. A plain function pointer: no allocation per triangle.
+using QuadSink = void (*)(void* user, const RasterQuad& quad);
+
+// Setup of one triangle (snapping, facing, culling, edges, bounding box). status Rasterized means `out`
+// is ready for traverseTriangle().
+RasterResult setupTriangle(const std::array<RasterVertex, 3>& v, const RasterTarget& target,
+                           const RasterFaceState& face, TriangleSetup& out);
+
+// Emits, in row-major quad order, the quads with covered samples whose top-left pixel lies in `rect`
+// (rect.x0 and rect.y0 even, so tiles partition the quads). Returns the number of quads emitted.
+uint32_t traverseTriangle(const TriangleSetup& s, const PixelRect& rect, QuadSink sink, void* user);
+
 // Snap one framebuffer coordinate to 1/256 px (round to nearest, ties to even). |v| <= kGuardPixels.
 int64_t snapToSubPixel(float v);
 
-// Rasterizes one triangle and appends its quads to `out` in row-major quad order. Pure: no state.
+// Rasterizes one triangle over the whole target and appends its quads to `out` in row-major quad order
+// (setupTriangle + traverseTriangle). Pure: no state.
 RasterResult rasterizeTriangle(const std::array<RasterVertex, 3>& v, const RasterTarget& target,
                                const RasterFaceState& face, std::vector<RasterQuad>& out);
 

@@ -1,0 +1,125 @@
+// The lit shaders as C++: each function follows its GLSL twin line by line (same names, same order), so a
+// reader can hold the two side by side.
+#include "reference/lit_shaders.h"
+
+#include "gfx/shading.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace rtr::ref {
+namespace {
+
+using glm::vec3;
+using glm::vec4;
+
+// shadeAllLights() of shaders/lib/interface.glsl:
+//   L_o = emissive + K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
+vec3 shadeAllLights(const LitBindings& b, vec3 P, vec3 n, vec3 vertexColor) {
+  const vec3 v = shading::viewVector(vec4(vec3(b.frame->eye), b.variant.orthographic ? 0.0f : 1.0f), P);
+  const vec3 Kd = vec3(b.material.Kd) * vertexColor;
+  vec3 Lo = vec3(b.material.emissive) + vec3(b.material.Ka) * vertexColor;
+  for (int k = 0; k < b.variant.lightCount; ++k)
+    Lo += shading::blinnPhongDirectional(n, v, vec3(b.lights[k].toLight), vec3(b.lights[k].irradiance), Kd,
+                                         vec3(b.material.Ks), b.material.Ks.w);
+  return Lo;
+}
+
+void put(std::array<float, kMaxVaryings>& out, int slot, vec3 v) {
+  out[slot] = v.x, out[slot + 1] = v.y, out[slot + 2] = v.z;
+}
+void put(std::array<float, kMaxVaryings>& out, int slot, vec4 v) {
+  out[slot] = v.x, out[slot + 1] = v.y, out[slot + 2] = v.z, out[slot + 3] = v.w;
+}
+vec3 get3(const std::array<float, kMaxVaryings>& in, int slot) { return vec3(in[slot], in[slot + 1], in[slot + 2]); }
+vec4 get4(const std::array<float, kMaxVaryings>& in, int slot) {
+  return vec4(in[slot], in[slot + 1], in[slot + 2], in[slot + 3]);
+}
+
+} // namespace
+
+VaryingLayout litVaryings() {
+  VaryingLayout l;
+  l.count = kLitVaryingCount;
+  for (auto& m : l.mode) m = Interpolation::Perspective;
+  return l;
+}
+
+// shaders/lit.vert.glsl
+void LitVertexStage::run(uint32_t vertexIndex, uint32_t instanceIndex, ClipVertex& out) const {
+  const gfx::Vertex& in = b_.vertices[vertexIndex];
+  const gfx::InstanceData& inst = b_.instances[instanceIndex];
+  const vec4 world = inst.model * vec4(in.position, 1.0f);
+  // rtrWorldNormal() of shaders/lib/vertex_inputs.glsl
+  const glm::mat3 normalMatrix(vec3(inst.normal[0]), vec3(inst.normal[1]), vec3(inst.normal[2]));
+  const vec3 n = b_.variant.normalMatrix ? normalMatrix * in.normal : glm::mat3(inst.model) * in.normal;
+  out.position = b_.frame->viewProj * world;
+  if (b_.variant.shadingFrequency == 1) {
+    const vec4 vertexColor = b_.variant.vertexColor ? in.color : vec4(1.0f);
+    const vec4 color = b_.variant.unlit ? b_.material.baseColor * vertexColor
+                                        : vec4(shadeAllLights(b_, vec3(world), glm::normalize(n), vec3(vertexColor)),
+                                               b_.material.baseColor.a * vertexColor.a);
+    put(out.varyings, kLitColor, color);
+  } else {
+    put(out.varyings, kLitWorldPosition, vec3(world));
+    put(out.varyings, kLitNormal, n);
+    put(out.varyings, kLitColor, b_.variant.vertexColor ? in.color : vec4(0.0f));
+  }
+}
+
+// shaders/lit_flat.geom.glsl
+void LitFlatGeometryStage::run(const std::array<ClipVertex, 3>& in,
+                               std::vector<std::array<ClipVertex, 3>>& out) const {
+  const vec3 p0 = get3(in[0].varyings, kLitWorldPosition), p1 = get3(in[1].varyings, kLitWorldPosition),
+             p2 = get3(in[2].varyings, kLitWorldPosition);
+  vec3 faceNormal = glm::normalize(glm::cross(p1 - p0, p2 - p0));
+  const vec3 center = (p0 + p1 + p2) / 3.0f;
+  const vec3 nsum = get3(in[0].varyings, kLitNormal) + get3(in[1].varyings, kLitNormal) + get3(in[2].varyings, kLitNormal);
+  if (glm::dot(faceNormal, nsum) < 0.0f) faceNormal = -faceNormal;
+  if (b_.variant.doubleSided &&
+      glm::dot(faceNormal,
+               shading::viewVector(vec4(vec3(b_.frame->eye), b_.variant.orthographic ? 0.0f : 1.0f), center)) < 0.0f)
+    faceNormal = -faceNormal;
+  const vec4 vertexColor = b_.variant.vertexColor ? (get4(in[0].varyings, kLitColor) + get4(in[1].varyings, kLitColor) +
+                                                     get4(in[2].varyings, kLitColor)) /
+                                                        3.0f
+                                                  : vec4(1.0f);
+  const vec4 shaded = b_.variant.unlit ? b_.material.baseColor * vertexColor
+                                       : vec4(shadeAllLights(b_, center, faceNormal, vec3(vertexColor)),
+                                              b_.material.baseColor.a * vertexColor.a);
+  std::array<ClipVertex, 3>& tri = out.emplace_back(in);
+  for (ClipVertex& v : tri) {
+    put(v.varyings, kLitNormal, faceNormal);
+    put(v.varyings, kLitColor, shaded);
+  }
+}
+
+// shaders/lit.frag.glsl
+void LitFragmentStage::run(const FragmentQuad& quad, FragmentQuadOutput& out) const {
+  const gfx::ShaderVariant& k = b_.variant;
+  for (int i = 0; i < 4; ++i) {
+    if (!(quad.liveMask >> i & 1)) continue; // helper pixel: no derivatives are taken, nothing to compute
+    const auto& in = quad.varyings[i];
+    vec4 color;
+    if (k.shadingFrequency != 2) {
+      color = get4(in, kLitColor); // already shaded per vertex or per primitive
+    } else {
+      const vec4 vertexColor = k.vertexColor ? get4(in, kLitColor) : vec4(1.0f);
+      if (k.unlit) {
+        color = b_.material.baseColor * vertexColor;
+      } else {
+        vec3 n = glm::normalize(get3(in, kLitNormal));
+        if (k.doubleSided && !quad.frontFacing) n = -n;
+        color = vec4(shadeAllLights(b_, get3(in, kLitWorldPosition), n, vec3(vertexColor)),
+                     b_.material.baseColor.a * vertexColor.a);
+      }
+    }
+    if (k.alphaMask && color.a < b_.material.Kd.w) {
+      out.discardMask |= uint8_t(1u << i);
+      continue;
+    }
+    out.pixel[i].color[0] = vec4(vec3(color), k.alphaBlend ? color.a : 1.0f);
+  }
+}
+
+} // namespace rtr::ref

@@ -1,0 +1,63 @@
+#pragma once
+// C++ twins of the built-in "lit" shaders (shaders/lit.vert.glsl, lit_flat.geom.glsl, lit.frag.glsl) for the
+// CPU reference pipeline. They read the same interface records the GPU reads (gfx/shader_interface.h), take
+// the same specialization constants (gfx::ShaderVariant) and evaluate the shading equation with the very
+// text of shaders/lib/shading.glsl (gfx/shading.h), so both backends run one set of formulas; only the
+// sum over lights (shadeAllLights in shaders/lib/interface.glsl, three lines) is restated here.
+//
+// Varyings (perspective-correct, as the GLSL declares them): world position (3), normal (3), colour (4).
+// Limits: float32 throughout like the GPU, but the order of operations (and fused multiply-adds) may differ
+// from the SPIR-V that lavapipe compiles, so results agree to rounding, not bit for bit.
+#include "gfx/shader_interface.h"
+#include "gfx/vertex.h"
+#include "reference/pipeline.h"
+
+#include <span>
+
+namespace rtr::ref {
+
+// Everything the lit shaders read besides the vertex index: the bound vertex and instance streams,
+// the uniform blocks, the push-constant material, and the specialization constants.
+struct LitBindings {
+  std::span<const gfx::Vertex> vertices;
+  std::span<const gfx::InstanceData> instances; // indexed by gl_InstanceIndex
+  const gfx::GpuFrame* frame = nullptr;
+  std::span<const gfx::GpuLight> lights; // variant.lightCount of them
+  gfx::GpuMaterial material{};
+  gfx::ShaderVariant variant;
+};
+
+// Varying slots (float offsets into ClipVertex::varyings).
+inline constexpr int kLitWorldPosition = 0, kLitNormal = 3, kLitColor = 6, kLitVaryingCount = 10;
+VaryingLayout litVaryings();
+
+class LitVertexStage final : public VertexStage {
+public:
+  explicit LitVertexStage(const LitBindings& b) : b_(b) {}
+  void run(uint32_t vertexIndex, uint32_t instanceIndex, ClipVertex& out) const override;
+
+private:
+  const LitBindings& b_;
+};
+
+// Flat shading (note §5.5.1, per primitive): one evaluation at the triangle's centre with its face normal.
+class LitFlatGeometryStage final : public GeometryStage {
+public:
+  explicit LitFlatGeometryStage(const LitBindings& b) : b_(b) {}
+  void run(const std::array<ClipVertex, 3>& in, std::vector<std::array<ClipVertex, 3>>& out) const override;
+
+private:
+  const LitBindings& b_;
+};
+
+class LitFragmentStage final : public FragmentStage {
+public:
+  explicit LitFragmentStage(const LitBindings& b) : b_(b) {}
+  bool mayDiscard() const override { return b_.variant.alphaMask != 0; }
+  void run(const FragmentQuad& quad, FragmentQuadOutput& out) const override;
+
+private:
+  const LitBindings& b_;
+};
+
+} // namespace rtr::ref
