@@ -1,5 +1,8 @@
 #pragma once
-// C++ mirror of shaders/lib/interface.glsl (std140 frame block, std430 lights, push-constant material).
+// C++ mirror of shaders/lib/interface.glsl, the interface between the engine and every effect's shaders:
+// the std140 frame and light blocks, the push-constant material block, and the specialization
+// constants (ShaderVariant). Both backends read these: the Vulkan backend uploads them, the CPU
+// reference's shader twins (reference/lit_shaders.h) read them directly.
 // Per-instance records are gfx::InstanceData (a vertex stream).
 // Change both together; the asserts catch size and offset drift on this side.
 #include <glm/mat4x4.hpp>
@@ -8,8 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace rtr::render {
-
+namespace rtr::gfx {
 
 struct GpuFrame {
   glm::mat4 view;
@@ -37,4 +39,21 @@ struct GpuMaterial {
 };
 static_assert(sizeof(GpuMaterial) == 80);
 
-} // namespace rtr::render
+// The specialization constants of the engine interface, constant_id = field index: static flow control
+// (note §3.2), so each combination is its own pipeline. Plain int32 values.
+struct ShaderVariant {
+  int32_t shadingFrequency = 2; // 0: flat, 1: Gouraud, 2: Phong
+  int32_t vertexColor = 0;      // the mesh has colours other than white
+  int32_t lightCount = 1;       // the sum over lights is unrolled for this count
+  int32_t alphaMask = 0;        // alpha mode "mask": the pixel shader may discard
+  int32_t doubleSided = 0;      // back faces are drawn, shaded with the flipped normal
+  int32_t unlit = 0;            // L_o = base colour (KHR_materials_unlit)
+  int32_t orthographic = 0;     // the camera is orthographic: v is constant
+  int32_t normalMatrix = 1;     // some instance has non-uniform scale or shear (else mat3(model) serves)
+  int32_t alphaBlend = 0;       // alpha mode "blend": alpha is written (else 1)
+  bool operator==(const ShaderVariant&) const = default;
+};
+inline constexpr int kShaderVariantConstants = 9;
+static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
+
+} // namespace rtr::gfx

@@ -5,8 +5,8 @@
 // masked objects first, then blended ones back to front (sorted per instance by view depth of the
 // instance's bounds centre).
 #include "core/result.h"
+#include "gfx/shader_interface.h"
 #include "render/camera_setup.h"
-#include "render/gpu_layout.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -15,22 +15,11 @@
 
 namespace rtr::render {
 
-// The specialization constants of the engine interface (shaders/lib/interface.glsl), constant_id = field
-// index: static flow control (note §3.2), so each combination is its own pipeline. Plain int32 values.
-struct ShaderVariant {
-  int32_t shadingFrequency = 2; // 0: flat, 1: Gouraud, 2: Phong
-  int32_t vertexColor = 0;      // the mesh has colours other than white
-  int32_t lightCount = 1;       // the sum over lights is unrolled for this count
-  int32_t alphaMask = 0;        // alpha mode "mask": the pixel shader may discard
-  int32_t doubleSided = 0;      // back faces are drawn, shaded with the flipped normal
-  int32_t unlit = 0;            // L_o = base colour (KHR_materials_unlit)
-  int32_t orthographic = 0;     // the camera is orthographic: v is constant
-  int32_t normalMatrix = 1;     // some instance has non-uniform scale or shear (else mat3(model) serves)
-  int32_t alphaBlend = 0;       // alpha mode "blend": alpha is written (else 1)
-  bool operator==(const ShaderVariant&) const = default;
-};
-inline constexpr int kShaderVariantConstants = 9;
-static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
+using gfx::GpuFrame;
+using gfx::GpuLight;
+using gfx::GpuMaterial;
+using gfx::kShaderVariantConstants;
+using gfx::ShaderVariant;
 
 struct PlannedDraw {
   int mesh = -1;

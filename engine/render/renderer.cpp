@@ -1,12 +1,12 @@
 #include "render/renderer.h"
 
+#include "render/cpu_renderer.h"
 #include "render/vulkan_renderer.h"
 
 namespace rtr::render {
 
 Result<std::unique_ptr<Renderer>> Renderer::create(const RendererOptions& options) {
-  if (options.backend == Backend::Cpu)
-    return makeError("--backend cpu: the CPU reference backend is not built yet (issue #3); use --backend vulkan");
+  if (options.backend == Backend::Cpu) return createCpuRenderer(options);
   return createVulkanRenderer(options);
 }
 

@@ -23,6 +23,7 @@ struct RendererOptions {
   std::string device;   // --device: substring of the device name, or an index; empty = default choice
   bool validate = false; // VK_LAYER_KHRONOS_validation + synchronization validation
   bool verbose = false;
+  unsigned threads = 0;  // --threads: CPU backend worker threads; 0 = one per core
 };
 
 struct FrameOptions {

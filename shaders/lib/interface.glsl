@@ -1,5 +1,5 @@
 // The interface between the engine and every effect's shaders (GLSL side). The C++ mirror with size checks
-// is engine/render/gpu_layout.h; change both together.
+// is engine/gfx/shader_interface.h; change both together.
 #ifndef RTR_INTERFACE_GLSL
 #define RTR_INTERFACE_GLSL
 

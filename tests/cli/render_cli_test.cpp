@@ -99,12 +99,27 @@ TEST(RenderCli, ShaderCompileErrorNamesFileLineColumn) {
   EXPECT_FALSE(std::filesystem::exists(dir / "ok.png"));
 }
 
-TEST(RenderCli, CpuBackendIsAClearErrorUntilItExists) {
+TEST(RenderCli, CpuBackendWritesTheSameKindOfFile) {
   const auto dir = scratchDir("render-cpu");
   writeText(dir / "ok.json", kCube);
+  for (const char* format : {"srgb", "float"}) {
+    const std::string out = (dir / (std::string("cpu-") + format + (format[0] == 'f' ? ".exr" : ".png"))).string();
+    CliRun r = runCli({"render", (dir / "ok.json").string(), "-o", out, "--width", "64", "--height", "48",
+                       "--backend", "cpu", "--samples", "4", "--format", format});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(out)) << out;
+  }
+}
+
+// The CPU reference has C++ twins of the built-in shaders only: a scene with its own GLSL is one line, exit 2.
+TEST(RenderCli, CpuBackendRefusesAnEffectWithItsOwnShaders) {
+  const auto dir = scratchDir("render-cpu-effect");
+  writeCubeWithEffect(dir, "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
   CliRun r = runCli(renderArgs(dir, {"--backend", "cpu"}));
-  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1) << r.err;
+  EXPECT_NE(r.err.find("fx.json"), std::string::npos) << "names the effect: " << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "ok.png"));
 }
 

@@ -2,6 +2,8 @@
 // frame (submit the pre-recorded frame + wait on its fence; no readback, no re-recording). With
 // --compare-raw the raw-Vulkan program (tools/rawbench, no engine code) renders the same spec in the same
 // process, frames alternating engine/raw so both see the same machine noise; the ratio is of medians.
+// With --compare-backends the CPU reference backend renders the same recorded scene, alternating with the
+// Vulkan backend in the same way; the ratio is cpu/vulkan. `--backend cpu` alone times the CPU backend.
 // Prints one JSON line.
 #include "cmd_bench.h"
 
@@ -25,6 +27,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
   cmd->add_option("--frames", args.frames, "Timed frames")->capture_default_str();
   cmd->add_option("--warmup", args.warmup, "Untimed frames first")->capture_default_str();
   cmd->add_flag("--compare-raw", args.compareRaw, "Also time the raw-Vulkan program, alternating, and print the ratio");
+  cmd->add_flag("--compare-backends", args.compareBackends,
+                "Time the Vulkan and the CPU reference backends, alternating, and print the ratio cpu/vulkan");
   addDeviceOptions(*cmd, args.device);
   return cmd;
 }
@@ -42,8 +46,15 @@ int runBench(const BenchArgs& args) {
     return badInput("bench", "--variant must be 'instanced' or 'draws'");
   if (args.samples != 1 && args.samples != 4) return badInput("bench", "--samples must be 1 or 4");
   if (args.frames < 1 || args.warmup < 0) return badInput("bench", "--frames must be >= 1 and --warmup >= 0");
+  if (args.compareRaw && args.compareBackends) return badInput("bench", "--compare-raw and --compare-backends exclude each other");
   auto options = rendererOptions(args.device);
   if (!options) return badInput("bench", options.error().message);
+  if (args.device.threads > 0 && options->backend != render::Backend::Cpu && !args.compareBackends)
+    return badInput("bench", "--threads applies to the cpu backend (--backend cpu or --compare-backends)");
+  if (args.compareBackends && options->backend != render::Backend::Vulkan)
+    return badInput("bench", "--compare-backends times the CPU backend against --backend vulkan (the default)");
+  if (args.compareRaw && options->backend != render::Backend::Vulkan)
+    return badInput("bench", "--compare-raw compares the Vulkan backend with the raw-Vulkan program: drop --backend cpu");
 
   auto renderer = render::Renderer::create(*options);
   if (!renderer) return badInput("bench", renderer.error().message);
@@ -58,6 +69,19 @@ int runBench(const BenchArgs& args) {
   auto frame = (*renderer)->record(scene, f);
   if (!frame) return badInput("bench", frame.error().message);
 
+  std::unique_ptr<render::Renderer> cpu;
+  std::unique_ptr<render::RecordedFrame> cpuFrame;
+  if (args.compareBackends) {
+    render::RendererOptions o = *options;
+    o.backend = render::Backend::Cpu;
+    auto r = render::Renderer::create(o);
+    if (!r) return badInput("bench", r.error().message);
+    cpu = std::move(*r);
+    auto cf = cpu->record(scene, f);
+    if (!cf) return badInput("bench", "cpu backend: " + cf.error().message);
+    cpuFrame = std::move(*cf);
+  }
+
   std::unique_ptr<rawbench::RawSpheres> raw;
   if (args.compareRaw) {
     rawbench::Config c;
@@ -71,20 +95,28 @@ int runBench(const BenchArgs& args) {
     if (!raw) return badInput("bench", "raw program: " + error);
   }
 
-  FrameTimes engineTimes, rawTimes;
+  // "engine" is the renderer under --backend; "other" is the raw program or the CPU backend it is compared with.
+  FrameTimes engineTimes, otherTimes;
   std::string error;
   bool ok = true;
-  auto engineFrame = [&] { ok &= (*frame)->submit().ok(); };
-  auto rawFrame = [&] { ok &= raw->frame(&error); };
+  auto submit = [&](render::RecordedFrame& fr) {
+    if (auto r = fr.submit(); !r) ok = false, error = r.error().message;
+  };
+  auto engineFrame = [&] { submit(**frame); };
+  auto otherFrame = [&] {
+    if (raw) ok &= raw->frame(&error);
+    if (cpuFrame) submit(*cpuFrame);
+  };
+  const bool other = raw || cpuFrame;
   for (int i = 0; i < args.warmup; ++i) {
     engineFrame();
-    if (raw) rawFrame();
+    if (other) otherFrame();
   }
   for (int i = 0; i < args.frames && ok; ++i) {
     // Alternate which goes first so neither always follows the other's cache state.
-    if (raw && i % 2) rawTimes.ms.push_back(timeMs(rawFrame));
+    if (other && i % 2) otherTimes.ms.push_back(timeMs(otherFrame));
     engineTimes.ms.push_back(timeMs(engineFrame));
-    if (raw && !(i % 2)) rawTimes.ms.push_back(timeMs(rawFrame));
+    if (other && !(i % 2)) otherTimes.ms.push_back(timeMs(otherFrame));
   }
   if (!ok) {
     std::fprintf(stderr, "rtr bench: a frame failed%s%s\n", error.empty() ? "" : ": ", error.c_str());
@@ -106,10 +138,16 @@ int runBench(const BenchArgs& args) {
                         {"warmup", args.warmup},
                         {"device", dev.deviceName},
                         {"driver", dev.driverInfo},
+                        {"backend", options->backend == render::Backend::Cpu ? "cpu" : "vulkan"},
                         {"engine", summary(engineTimes)}};
   if (raw) {
-    out["raw"] = summary(rawTimes);
-    out["ratio_engine_over_raw"] = engineTimes.median() / rawTimes.median();
+    out["raw"] = summary(otherTimes);
+    out["ratio_engine_over_raw"] = engineTimes.median() / otherTimes.median();
+  }
+  if (cpuFrame) {
+    out["cpu"] = summary(otherTimes);
+    out["cpu_device"] = cpu->device().deviceName;
+    out["ratio_cpu_over_vulkan"] = otherTimes.median() / engineTimes.median();
   }
   std::printf("%s\n", out.dump().c_str());
   return kExitOk;

@@ -11,6 +11,7 @@ struct BenchArgs {
   int frames = 60;
   int warmup = 10;
   bool compareRaw = false;
+  bool compareBackends = false;
   DeviceArgs device;
 };
 

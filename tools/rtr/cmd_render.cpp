@@ -27,6 +27,8 @@ int runRender(const RenderArgs& args) {
   if (!frame) return badInput("render", frame.error().message);
   auto options = rendererOptions(args.device);
   if (!options) return badInput("render", options.error().message);
+  if (args.device.threads > 0 && options->backend != render::Backend::Cpu)
+    return badInput("render", "--threads applies to --backend cpu (lavapipe sizes its own pool: LP_NUM_THREADS)");
   if (auto ok = checkWritableImagePath(args.output); !ok) return badInput("render", ok.error().message);
 
   auto scene = scene::loadScene(args.input);

@@ -8,7 +8,9 @@ namespace rtr::cli {
 
 void addDeviceOptions(CLI::App& cmd, DeviceArgs& args) {
   cmd.add_option("--device", args.device, "Vulkan device: index or name substring (default: first non-CPU, else lavapipe)");
-  cmd.add_option("--backend", args.backend, "vulkan | cpu")->capture_default_str();
+  cmd.add_option("--backend", args.backend, "vulkan (lavapipe or another Vulkan device) | cpu (the CPU reference pipeline)")
+      ->capture_default_str();
+  cmd.add_option("--threads", args.threads, "CPU backend: worker threads (default: one per core)");
   cmd.add_flag("--validate", args.validate,
                "Run under VK_LAYER_KHRONOS_validation with synchronization validation; any message fails the command");
   cmd.add_flag("-v,--verbose", args.verbose, "Print the device, driver and timings");
@@ -22,6 +24,10 @@ Result<render::RendererOptions> rendererOptions(const DeviceArgs& args) {
     o.backend = render::Backend::Cpu;
   else
     return makeError("--backend " + args.backend + ": expected 'vulkan' or 'cpu'");
+  if (o.backend == render::Backend::Cpu && !args.device.empty())
+    return makeError("--device " + args.device + ": picks a Vulkan device; the cpu backend has none");
+  if (args.threads < 0 || args.threads > 256) return makeError("--threads " + std::to_string(args.threads) + ": expected 1..256");
+  o.threads = unsigned(args.threads);
   o.device = args.device;
   o.validate = args.validate;
   o.verbose = args.verbose;

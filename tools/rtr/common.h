@@ -20,6 +20,7 @@ struct DeviceArgs {
   std::string backend = "vulkan";
   bool validate = false;
   bool verbose = false;
+  int threads = 0;
 };
 
 void addDeviceOptions(CLI::App& cmd, DeviceArgs& args);
