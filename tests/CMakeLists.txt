@@ -16,14 +16,33 @@ function(rtr_add_test_folder folder)
   set(target rtr_${folder}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} rtr_testsupport GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}." PROPERTIES ENVIRONMENT
-                       "${RTR_TEST_ENV}")
+  # Properties are set by a script that ctest runs after the discovery (the gtest include file, listed
+  # before it, defines ${target}_TESTS): gtest_discover_tests(PROPERTIES) flattens its arguments in CMake
+  # 3.25, so a list value such as ENVIRONMENT kept only its first entry and every property after it was lost.
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}." TEST_LIST ${target}_TESTS)
+  set(props ${CMAKE_CURRENT_BINARY_DIR}/${target}_properties.cmake)
+  file(WRITE ${props} "if(${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES ENVIRONMENT "
+                      "[==[${RTR_TEST_ENV}]==] FIXTURES_REQUIRED report)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${props})
 endfunction()
 
 file(GLOB RTR_TESTSUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER RTR_TESTSUPPORT_SOURCES EXCLUDE REGEX "/report_main\\.cpp$")
 add_library(rtr_testsupport STATIC ${RTR_TESTSUPPORT_SOURCES})
 target_include_directories(rtr_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rtr_testsupport PUBLIC rtr_core GTest::gtest)
+target_link_libraries(rtr_testsupport PUBLIC rtr_core GTest::gtest PRIVATE nlohmann_json::nlohmann_json)
+
+# The image report (support/report.h): every test requires the fixture "report" (see rtr_add_test_folder),
+# so ctest runs report.clear before any of them and report.write after all of them, also with -R.
+# Comparisons go to ${CMAKE_BINARY_DIR}/test-output/report.d (RTR_BUILD_DIR, or RTR_REPORT_DIR when set);
+# the page is ${CMAKE_BINARY_DIR}/test-output/report.html.
+add_executable(rtr_test_report support/report_main.cpp)
+target_link_libraries(rtr_test_report PRIVATE rtr_testsupport)
+add_test(NAME report.clear COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-output/report.d
+                                   ${CMAKE_BINARY_DIR}/test-output/report.html)
+set_tests_properties(report.clear PROPERTIES FIXTURES_SETUP report)
+add_test(NAME report.write COMMAND rtr_test_report ${CMAKE_BINARY_DIR}/test-output)
+set_tests_properties(report.write PROPERTIES FIXTURES_CLEANUP report)
 
 rtr_add_test_folder(core rtr_core)
 rtr_add_test_folder(gfx rtr_gfx)
@@ -32,7 +51,9 @@ rtr_add_test_folder(shader rtr_shader)
 rtr_add_test_folder(scene rtr_scene nlohmann_json::nlohmann_json)
 rtr_add_test_folder(vk rtr_vk rtr_builtin_shaders)
 rtr_add_test_folder(scenes rtr_render rtr_scene)
+rtr_add_test_folder(cross rtr_render rtr_scene)
 rtr_add_test_folder(cli rtr_core)
+rtr_add_test_folder(raster_rules rtr_vk rtr_shader rtr_reference)
 
 # The CLI tests run the built rtr binary.
 if(TARGET rtr_cli_tests)

@@ -39,6 +39,9 @@ protected:
     fs::remove_all(rtr::test::testOutputDir() / ("core-golden-" + test));
     fs::create_directories(fakeSource_ / "tests" / "golden");
     ::setenv("RTR_SOURCE_DIR", fakeSource_.c_str(), 1);
+    // Deliberate mismatches must not show up as failures in the run's image report.
+    if (const char* v = std::getenv("RTR_REPORT_DIR")) savedReport_ = v;
+    ::setenv("RTR_REPORT_DIR", (fakeSource_.parent_path() / "report.d").c_str(), 1);
     ::unsetenv("RTR_UPDATE_GOLDEN");
   }
   void TearDown() override {
@@ -50,6 +53,10 @@ protected:
       ::unsetenv("RTR_UPDATE_GOLDEN");
     else
       ::setenv("RTR_UPDATE_GOLDEN", savedUpdate_.c_str(), 1);
+    if (savedReport_.empty())
+      ::unsetenv("RTR_REPORT_DIR");
+    else
+      ::setenv("RTR_REPORT_DIR", savedReport_.c_str(), 1);
     for (const char* suffix : {".actual.png", ".diff.png"}) fs::remove(out(name_) += suffix);
   }
   fs::path golden(const std::string& ext) const {
@@ -59,7 +66,7 @@ protected:
 
   fs::path fakeSource_;
   std::string name_;
-  std::string saved_, savedUpdate_;
+  std::string saved_, savedUpdate_, savedReport_;
 };
 
 } // namespace

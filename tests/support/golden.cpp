@@ -4,6 +4,7 @@
 #include "core/image_convert.h"
 #include "core/image_io.h"
 #include "support/paths.h"
+#include "support/report.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -75,15 +76,22 @@ std::string writeOutput(const fs::path& path, const Image& image) {
 
   std::error_code ec;
   if (!fs::exists(golden, ec)) {
+    recordComparison({"", name, nullptr, &stored, std::nullopt, "missing golden " + relative, rule, false});
     const std::string why = writeOutput(actualOut, stored);
     return ::testing::AssertionFailure()
            << "missing golden " << relative << "; run RTR_UPDATE_GOLDEN=1 "
            << "tools/dev.sh test and look at it; actual image: " << (why.empty() ? actualOut.string() : why);
   }
   Result<Image> expected = readImage(golden);
-  if (!expected) return ::testing::AssertionFailure() << expected.error().message;
+  if (!expected) {
+    recordComparison({"", name, nullptr, &stored, std::nullopt, expected.error().message, rule, false});
+    return ::testing::AssertionFailure() << expected.error().message;
+  }
   Result<DiffStats> stats = compareImages(stored, *expected, rule.threshold);
-  if (stats && passes(*stats, rule.maxShareOver)) {
+  const bool pass = stats && passes(*stats, rule.maxShareOver);
+  recordComparison({"", name, &*expected, &stored, stats ? std::optional(*stats) : std::nullopt,
+                    stats ? "" : stats.error().message, rule, pass});
+  if (pass) {
     fs::remove(actualOut, ec);
     fs::remove(diffOut, ec);
     return ::testing::AssertionSuccess();
@@ -98,6 +106,18 @@ std::string writeOutput(const fs::path& path, const Image& image) {
          << rule.maxShareOver * 100.0 << "%); diff: " << (whyDiff.empty() ? diffOut.string() : whyDiff);
   }
   return fail << "; actual: " << (whyActual.empty() ? actualOut.string() : whyActual);
+}
+
+::testing::AssertionResult imagesMatch(const Image& expected, const Image& actual, const std::string& label,
+                                       const GoldenRule& rule) {
+  Result<DiffStats> stats = compareImages(actual, expected, rule.threshold);
+  const bool pass = stats && passes(*stats, rule.maxShareOver);
+  recordComparison({"", label, &expected, &actual, stats ? std::optional(*stats) : std::nullopt,
+                    stats ? "" : stats.error().message, rule, pass});
+  if (!stats) return ::testing::AssertionFailure() << label << ": " << stats.error().message;
+  if (pass) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << label << " differs: " << formatDiffStats(*stats)
+                                       << " (allowed share over " << rule.maxShareOver * 100.0 << "%)";
 }
 
 } // namespace rtr::test

@@ -7,6 +7,7 @@
 //   golden missing       fail, and write testOutputDir()/<name>.actual.png to look at.
 //   mismatch             fail with formatDiffStats, and write <name>.actual.png and <name>.diff.png.
 //   pass                 write nothing (stale .actual/.diff files from an earlier failure are removed).
+// Every comparison (pass or fail, and a missing golden) is recorded for the report (support/report.h).
 // A recorded golden must be looked at by a person before it is committed; pair it with looksBlank()
 // (support/image_checks.h) so that a black or flat image is never recorded unseen.
 #include "core/image.h"
@@ -23,5 +24,11 @@ struct GoldenRule {
 
 ::testing::AssertionResult matchesGolden(const rtr::Image& actual, const std::string& name,
                                          const GoldenRule& rule = {}, const std::string& provenance = "");
+
+// Compares two images in memory (e.g. the Vulkan and the CPU backend's frames of one scene) with
+// compareImages on stored values, as they are (no 8-bit conversion), records the comparison for the
+// report and fails with formatDiffStats. Sizes must match. Writes no full-size files.
+::testing::AssertionResult imagesMatch(const rtr::Image& expected, const rtr::Image& actual,
+                                       const std::string& label, const GoldenRule& rule = {});
 
 } // namespace rtr::test
