@@ -9,9 +9,13 @@
 
 namespace rtr::shading {
 // GLSL has no `inline`: the functions get internal linkage instead, one copy per translation unit that
-// uses them (they are small and meant to be inlined anyway).
+// uses them (they are small and meant to be inlined anyway); a unit that uses only some of them must not
+// warn about the rest.
 namespace {
 using namespace glm;
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
 #include "lib/shading.glsl"
+#pragma GCC diagnostic pop
 } // namespace
 } // namespace rtr::shading
