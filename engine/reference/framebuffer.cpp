@@ -188,10 +188,10 @@ glm::vec4 decodeColor(gfx::ColorFormat format, const uint8_t* in) {
 Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   if (desc.width < 1 || desc.width > kMaxTargetSize || desc.height < 1 || desc.height > kMaxTargetSize)
     return makeError("reference framebuffer: size " + std::to_string(desc.width) + "x" +
-                     std::to_string(desc.height) + " is outside 1.." + std::to_string(kMaxTargetSize));
+                     std::to_string(desc.height) + " is out of range: width and height must be 1.." + std::to_string(kMaxTargetSize));
   if (desc.samples != 1 && desc.samples != 4)
     return makeError("reference framebuffer: " + std::to_string(desc.samples) +
-                     " samples per pixel; the reference (like lavapipe) offers 1 or 4");
+                     " samples per pixel are not offered (offered: 1 and 4, as on lavapipe)");
   if (desc.colorCount > gfx::kMaxColorTargets)
     return makeError("reference framebuffer: " + std::to_string(desc.colorCount) +
                      " colour targets; at most " + std::to_string(gfx::kMaxColorTargets));

@@ -44,9 +44,11 @@ TEST_P(RenderBadInput, OneLineExitTwoNoFile) {
   EXPECT_NE(r.err.find(c.expectInErr), std::string::npos) << "stderr: " << r.err << "expected: " << c.expectInErr;
   EXPECT_FALSE(std::filesystem::exists(output)) << "a failed command must not leave " << output;
   // Nor a temporary file beside it.
-  if (std::filesystem::exists(output.parent_path()))
-    for (const auto& e : std::filesystem::directory_iterator(output.parent_path()))
+  if (std::filesystem::exists(output.parent_path())) {
+    for (const auto& e : std::filesystem::directory_iterator(output.parent_path())) {
       EXPECT_NE(e.path().extension(), ".png") << "left behind: " << e.path();
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -81,7 +83,16 @@ INSTANTIATE_TEST_SUITE_P(
                 {}, "b64.gltf"},
         BadCase{"gltf_missing_buffer", "nobuf.gltf",
                 R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"missing.bin"}]})", {}, "nobuf.gltf"},
-        BadCase{"gltf_malformed_json", "broken.gltf", R"({"asset":{"version":"2.0"},)", {}, "broken.gltf"}),
+        BadCase{"gltf_malformed_json", "broken.gltf", R"({"asset":{"version":"2.0"},)", {}, "broken.gltf"},
+        // The CPU backend: the same checks with the same words, and its own options.
+        BadCase{"cpu_json_syntax", "bad.json", "{\n  \"objects\": [ ,, ]\n}\n", {"--backend", "cpu"}, "bad.json:2:"},
+        BadCase{"cpu_samples_2", "ok.json", kGoodScene, {"--backend", "cpu", "--samples", "2"},
+                "2 samples per pixel are not offered"},
+        BadCase{"cpu_width_too_large", "ok.json", kGoodScene, {"--backend", "cpu", "--width", "20000"}, "out of range"},
+        BadCase{"cpu_device", "ok.json", kGoodScene, {"--backend", "cpu", "--device", "0"}, "the cpu backend has none"},
+        BadCase{"cpu_threads", "ok.json", kGoodScene, {"--backend", "cpu", "--threads", "-2"}, "--threads -2"},
+        BadCase{"threads_on_vulkan", "ok.json", kGoodScene, {"--threads", "2"}, "--threads applies to --backend cpu"},
+        BadCase{"bad_backend", "ok.json", kGoodScene, {"--backend", "gpu"}, "--backend gpu"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
 
 } // namespace
