@@ -1,9 +1,12 @@
-// glTF files rendered end to end on lavapipe under validation (zero messages after every test, see
-// render_fixture.h):
+// glTF files rendered end to end (zero validation messages after every test, see render_fixture.h):
 //  - Khronos samples (sharedDir()/gltf-samples; skipped when absent) against reviewed goldens
-//    (tests/golden/gltf/, GoldenRule defaults: per-channel |d| <= 2/255 on >= 99.9 % of pixels);
+//    (tests/golden/gltf/, GoldenRule defaults: per-channel |d| <= 2/255 on >= 99.9 % of pixels), on
+//    lavapipe only: the goldens are reviewed lavapipe pictures, and tests/cross compares the CPU backend
+//    with lavapipe on the same samples;
 //  - files generated here whose pixels are known without the renderer: unlit colour = sRGB encode of the
-//    factor, alpha MASK / BLEND, back faces, a TRS hierarchy and a placed camera projected by hand;
+//    factor, alpha MASK / BLEND, back faces, a TRS hierarchy and a placed camera projected by hand; each
+//    on both backends (GltfRender.<Test>/vulkan and /cpu), so each is checked against these answers and
+//    not only against the other;
 //  - `rtr render` on a generated .glb from the command line.
 #include "core/image_io.h"
 #include "gltf_generated.h"
@@ -48,6 +51,7 @@ long countTranslucent(const Image& image) {
   return n;
 }
 
+// Vulkan only (RenderTest): see the file comment.
 class GltfSampleGolden : public RenderTest, public ::testing::WithParamInterface<SampleView> {};
 
 TEST_P(GltfSampleGolden, MatchesGolden) {
@@ -114,7 +118,7 @@ constexpr float kYfov = 0.8f;
 const glm::vec4 kClear(0.0f, 1.0f, 0.0f, 1.0f); // linear green: stored exactly as (0, 255, 0, 255)
 const Rgba8 kBackground = {0, 255, 0, 255};
 
-class GltfRender : public RenderTest {
+class GltfRender : public BackendRenderTest {
 protected:
   // The test frame with the exact clear colour above.
   static render::FrameOptions frame() {
@@ -124,18 +128,20 @@ protected:
   }
   // Loads and renders; a failure is a test failure and gives an empty image. No flatness check: some
   // of these pictures are meant to show nothing but the background.
-  static Image renderFile(const fs::path& file, const render::FrameOptions& f) {
+  Image renderFile(const fs::path& file, const render::FrameOptions& f) const {
     auto s = scene::loadScene(file);
     EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().message);
     if (!s.ok()) return {};
     auto image = renderer().render(*s, f);
     EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error().message);
     if (!image.ok()) return {};
-    // Kept for a look when a test fails (the last render of the test).
+    // Kept for a look when a test fails (the last render of the test; testDir() is per test and backend).
     EXPECT_TRUE(writeImage(gltfgen::gltftest::testDir() / "render.png", *image).ok());
     return std::move(*image);
   }
 };
+
+RTR_ON_BOTH_BACKENDS(GltfRender);
 
 // A camera at (0, 0, distance) looking down -Z, with no rotation: view space = world - (0, 0, distance).
 // aspectRatio 1 is stated on purpose: the renderer always uses the target's aspect (320/180).
@@ -159,7 +165,7 @@ std::vector<glm::vec2> projectFront(const std::vector<glm::vec3>& world, float d
 
 // KHR_materials_unlit: a quad larger than the view shows its base colour in every pixel, stored as the
 // sRGB encode of the linear factor: within 1/255 (the encode's rounding to 8 bits is <= 0.5/255).
-TEST_F(GltfRender, UnlitQuadStoresTheEncodedBaseColour) {
+TEST_P(GltfRender, UnlitQuadStoresTheEncodedBaseColour) {
   const glm::vec3 c(0.5f, 0.25f, 1.0f);
   GltfFile g;
   addFrontCamera(g);
@@ -176,7 +182,7 @@ TEST_F(GltfRender, UnlitQuadStoresTheEncodedBaseColour) {
 
 // alphaMode MASK, alphaCutoff 0.5: the quad with alpha 0.4 (left) is discarded entirely, the background
 // there stays the clear colour byte for byte; the one with alpha 0.6 (right) is drawn with its colour.
-TEST_F(GltfRender, AlphaMaskDiscardsBelowTheCutoff) {
+TEST_P(GltfRender, AlphaMaskDiscardsBelowTheCutoff) {
   const glm::vec3 c(1.0f, 0.2f, 0.6f);
   const auto left = gltfgen::quadXY(-2.0f, -1.0f, -0.2f, 1.0f, 0),
              right = gltfgen::quadXY(0.2f, -1.0f, 2.0f, 1.0f, 0);
@@ -203,7 +209,7 @@ TEST_F(GltfRender, AlphaMaskDiscardsBelowTheCutoff) {
 // glTF 2.0 §3.9.4: OPAQUE ignores alpha ("fully opaque"), and MASK output is "either fully opaque or fully
 // transparent". Over an opaque clear colour every pixel of such a picture must therefore store alpha 255,
 // whatever baseColorFactor's alpha (0.3 on the opaque quad, 0.6 >= cutoff on the mask quad).
-TEST_F(GltfRender, OpaqueAndMaskMaterialsStoreOpaqueAlpha) {
+TEST_P(GltfRender, OpaqueAndMaskMaterialsStoreOpaqueAlpha) {
   GltfFile g;
   addFrontCamera(g);
   json mask = gltfgen::unlitMaterial({0.2f, 0.4f, 0.8f, 0.6f}, "MASK");
@@ -252,7 +258,7 @@ glm::vec3 over(const Layer& l, const glm::vec3& below) {
   return l.alpha * l.color + (1.0f - l.alpha) * below;
 }
 
-TEST_F(GltfRender, AlphaBlendIsLinearAndIndependentOfNodeOrder) {
+TEST_P(GltfRender, AlphaBlendIsLinearAndIndependentOfNodeOrder) {
   const glm::vec3 d(0.1f, 0.6f, 0.2f);
   const Layer far{{1.0f, 0.1f, 0.0f}, 0.5f, 0.5f}, near{{0.0f, 0.2f, 1.0f}, 0.6f, 1.0f};
   // Both blended quads span the same x, y; the nearer one projects larger, so every pixel inside the
@@ -300,7 +306,7 @@ TEST_F(GltfRender, AlphaBlendIsLinearAndIndependentOfNodeOrder) {
 
 // Both quads face away from the camera (their counter-clockwise side looks down -Z). The single-sided one
 // (left) is culled and leaves the background exactly; the doubleSided one (right) is drawn.
-TEST_F(GltfRender, BackFacesAreCulledUnlessDoubleSided) {
+TEST_P(GltfRender, BackFacesAreCulledUnlessDoubleSided) {
   const glm::vec3 c(0.9f, 0.5f, 0.1f);
   const auto left = gltfgen::quadXY(-2.0f, -1.0f, -0.2f, 1.0f, 0, false);
   const auto right = gltfgen::quadXY(0.2f, -1.0f, 2.0f, 1.0f, 0, false);
@@ -336,7 +342,7 @@ json quatZ(float degrees) {
 // glTF: local = T R S, world = parent world x local, so a vertex p lands at
 // Tp + Rp(Sp (Tc + Rc(Sc p))). Every pixel more than a pixel inside that projected triangle is drawn and
 // every pixel more than a pixel outside it is background.
-TEST_F(GltfRender, ChildTriangleLandsAtTheComposedTrsTransform) {
+TEST_P(GltfRender, ChildTriangleLandsAtTheComposedTrsTransform) {
   const glm::vec3 tp(0.5f, -0.25f, -1.0f), sp(1.5f, 1.0f, 1.0f), tc(0.25f, 0.1f, 0.0f), sc(0.8f);
   const float rp = 90.0f, rc = 30.0f;
   GltfFile g;
@@ -367,7 +373,7 @@ TEST_F(GltfRender, ChildTriangleLandsAtTheComposedTrsTransform) {
 // (x, y, z) -> (x cos - z sin, y, x sin + z cos). camera 0 shows exactly that view, the default (the
 // file's first camera) is the same picture, and camera 5 (or 1, or -1) of this one-camera file is an
 // error with one line naming the index, not a crash.
-TEST_F(GltfRender, PlacedCameraAndOutOfRangeCameraIndex) {
+TEST_P(GltfRender, PlacedCameraAndOutOfRangeCameraIndex) {
   const glm::vec3 t(1.0f, 0.5f, 4.0f);
   const float theta = glm::radians(15.0f);
   GltfFile g;
@@ -411,7 +417,8 @@ TEST_F(GltfRender, PlacedCameraAndOutOfRangeCameraIndex) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// `rtr render` as a user runs it, on a generated .glb (binary container: JSON chunk + BIN chunk).
+// `rtr render` as a user runs it, on a generated .glb (binary container: JSON chunk + BIN chunk), with
+// --backend vulkan and --backend cpu (GltfRenderCli.<Test>/vulkan, /cpu).
 
 struct CliRun {
   int exitCode = -1;
@@ -450,12 +457,23 @@ fs::path unlitQuadGlb(const glm::vec3& c) {
   return g.write("quad.glb");
 }
 
+class GltfRenderCli : public ::testing::TestWithParam<render::Backend> {
+protected:
+  // runRtr with `--backend <this test's backend>` appended.
+  CliRun run(const fs::path& dir, std::vector<std::string> args) const {
+    args.insert(args.end(), {"--backend", backendName(GetParam())});
+    return runRtr(dir, args);
+  }
+};
+
+RTR_ON_BOTH_BACKENDS(GltfRenderCli);
+
 // --validate, --camera 0 and an odd size: exit 0, nothing on stderr, and the PNG holds the unlit colour.
-TEST(GltfRenderCli, RendersAGlbUnderValidation) {
+TEST_P(GltfRenderCli, RendersAGlbUnderValidation) {
   const glm::vec3 c(0.7f, 0.3f, 0.05f);
   const fs::path glb = unlitQuadGlb(c), png = glb.parent_path() / "quad.png";
-  CliRun r = runRtr(glb.parent_path(), {"render", glb.string(), "-o", png.string(), "--width", "64",
-                                        "--height", "40", "--camera", "0", "--validate"});
+  CliRun r = run(glb.parent_path(), {"render", glb.string(), "-o", png.string(), "--width", "64", "--height",
+                                     "40", "--camera", "0", "--validate"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   auto image = readImage(png);
@@ -468,10 +486,10 @@ TEST(GltfRenderCli, RendersAGlbUnderValidation) {
 }
 
 // A camera the file does not have: exit 2 (bad input), one stderr line naming it, no output file.
-TEST(GltfRenderCli, MissingCameraIsOneLineAndNoFile) {
+TEST_P(GltfRenderCli, MissingCameraIsOneLineAndNoFile) {
   const fs::path glb = unlitQuadGlb({0.5f, 0.5f, 0.5f}), png = glb.parent_path() / "quad.png";
-  CliRun r = runRtr(glb.parent_path(), {"render", glb.string(), "-o", png.string(), "--width", "64",
-                                        "--height", "40", "--camera", "5", "--validate"});
+  CliRun r = run(glb.parent_path(), {"render", glb.string(), "-o", png.string(), "--width", "64", "--height",
+                                     "40", "--camera", "5", "--validate"});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("camera 5"), std::string::npos) << r.err;

@@ -1,21 +1,27 @@
-// Properties of the Vulkan backend's output that must hold whatever the goldens say: determinism, the
-// sRGB encode of the target (note §5.8), float targets holding linear radiance, the clear colour, and
-// MSAA resolving edges to intermediate values while leaving interiors untouched.
+// Properties of each backend's output that must hold whatever the goldens say: determinism, the sRGB
+// encode of the target (note §5.8), float targets holding linear radiance, the clear colour, and MSAA
+// resolving edges to intermediate values while leaving interiors untouched. Every test runs on Vulkan and
+// on the CPU reference backend (RenderProperties.<Test>/vulkan, /cpu); the scenes use only the built-in
+// effects, which both backends implement. On the CPU, determinism also covers its worker threads (tiles
+// are shaded concurrently; the result must not depend on which thread finishes first).
 #include "core/image_io.h"
 #include "render_fixture.h"
 #include "scene/meshes.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <cmath>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <iterator>
 
 namespace rtr::test {
 namespace {
 
-float srgbDecode(float s) { return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f); }
-float srgbEncode(float l) { return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f; }
+float srgbDecode(float s) {
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+float srgbEncode(float l) {
+  return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
 
 // One lit cube in the middle of the frame, camera looking at it from +Z.
 scene::Scene cubeScene() {
@@ -35,17 +41,21 @@ scene::Scene cubeScene() {
   return s;
 }
 
+class RenderProperties : public BackendRenderTest {};
+RTR_ON_BOTH_BACKENDS(RenderProperties);
+
 std::string fileBytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-TEST_F(RenderTest, SameSceneTwiceGivesByteIdenticalPngs) {
+TEST_P(RenderProperties, SameSceneTwiceGivesByteIdenticalPngs) {
   scene::Scene s = loadAsset("scenes/default.json");
   Image a = renderOk(s, smallFrame());
   Image b = renderOk(s, smallFrame());
   ASSERT_EQ(a.u8, b.u8);
-  const auto dir = testOutputDir();
+  const auto dir = testOutputDir() / ("determinism-" + backendName(GetParam()));
+  std::filesystem::create_directories(dir);
   ASSERT_TRUE(writeImage(dir / "determinism-a.png", a).ok());
   ASSERT_TRUE(writeImage(dir / "determinism-b.png", b).ok());
   EXPECT_EQ(fileBytes(dir / "determinism-a.png"), fileBytes(dir / "determinism-b.png"));
@@ -53,7 +63,7 @@ TEST_F(RenderTest, SameSceneTwiceGivesByteIdenticalPngs) {
 
 // An sRGB target stores encode(L); a UNORM target stores L. Decoding the first must give the second within
 // the two roundings (0.5/255 each, the sRGB one stretched by the decode's slope <= 2.3): 2/255.
-TEST_F(RenderTest, SrgbTargetStoresTheEncodedLinearValue) {
+TEST_P(RenderProperties, SrgbTargetStoresTheEncodedLinearValue) {
   scene::Scene s = loadAsset("scenes/default.json");
   render::FrameOptions f = smallFrame();
   Image srgb = renderOk(s, f);
@@ -72,7 +82,7 @@ TEST_F(RenderTest, SrgbTargetStoresTheEncodedLinearValue) {
 }
 
 // A float target holds linear radiance (no encode): equal to the UNORM bytes within their rounding.
-TEST_F(RenderTest, FloatTargetHoldsLinearRadiance) {
+TEST_P(RenderProperties, FloatTargetHoldsLinearRadiance) {
   scene::Scene s = loadAsset("scenes/default.json");
   render::FrameOptions f = smallFrame();
   f.format = gfx::ColorFormat::RGBA8_UNORM;
@@ -86,7 +96,7 @@ TEST_F(RenderTest, FloatTargetHoldsLinearRadiance) {
   EXPECT_LE(double(over) / linear.f32.size(), 0.001);
 }
 
-TEST_F(RenderTest, ClearColourIsLinearAndEncodedOnStore) {
+TEST_P(RenderProperties, ClearColourIsLinearAndEncodedOnStore) {
   render::FrameOptions f = smallFrame();
   f.clear = glm::vec4(0.2f, 0.4f, 0.6f, 1.0f);
   Image image = renderOk(cubeScene(), f);
@@ -99,7 +109,7 @@ TEST_F(RenderTest, ClearColourIsLinearAndEncodedOnStore) {
 
 // 4x MSAA: pixels well inside the cube or the background are unchanged; along the silhouette some pixels
 // take values between object and background (coverage-weighted resolve, note §5.6.2).
-TEST_F(RenderTest, Msaa4ResolvesEdgesOnly) {
+TEST_P(RenderProperties, Msaa4ResolvesEdgesOnly) {
   Image one = renderOk(cubeScene(), smallFrame(1));
   Image four = renderOk(cubeScene(), smallFrame(4));
   long changed = 0, interiorChanged = 0;
@@ -109,7 +119,8 @@ TEST_F(RenderTest, Msaa4ResolvesEdgesOnly) {
       for (int c = 0; c < 3; ++c) {
         diff |= one.u8[one.index(x, y, c)] != four.u8[four.index(x, y, c)];
         for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) flat &= one.u8[one.index(x + dx, y + dy, c)] == one.u8[one.index(x, y, c)];
+          for (int dx = -1; dx <= 1; ++dx)
+            flat &= one.u8[one.index(x + dx, y + dy, c)] == one.u8[one.index(x, y, c)];
       }
       changed += diff;
       interiorChanged += diff && flat;

@@ -1,5 +1,7 @@
 // Every scene under assets/scenes rendered on lavapipe and compared with its reviewed golden:
 // per-channel |Δ| <= 2/255 on >= 99.9 % of pixels (GoldenRule defaults), zero validation messages.
+// Vulkan only (RenderTest): a golden is a reviewed lavapipe picture, not an independent answer, and the
+// cross-backend suite (tests/cross) already holds the CPU backend to lavapipe on these scenes.
 #include "render_fixture.h"
 
 #include <filesystem>
@@ -18,7 +20,8 @@ TEST_P(SceneGolden, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(Assets, SceneGolden,
                          ::testing::Values("default", "shading-frequencies", "projection-ortho",
-                                           "projection-perspective", "alpha-modes", "lights", "custom-effect"));
+                                           "projection-perspective", "alpha-modes", "lights",
+                                           "custom-effect"));
 
 TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
   Image image = renderOk(loadAsset("scenes/default.json"), smallFrame(4));
@@ -27,8 +30,9 @@ TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
 
 // Every assets scene file is covered by the list above (a new scene without a golden test fails here).
 TEST(SceneAssets, EverySceneHasAGoldenTest) {
-  const std::vector<std::string> listed = {"default", "shading-frequencies", "projection-ortho",
-                                           "projection-perspective", "alpha-modes", "lights", "custom-effect"};
+  const std::vector<std::string> listed = {
+      "default", "shading-frequencies", "projection-ortho", "projection-perspective", "alpha-modes",
+      "lights",  "custom-effect"};
   for (const auto& entry : std::filesystem::directory_iterator(sourceDir() / "assets" / "scenes")) {
     if (entry.path().extension() != ".json") continue;
     const std::string stem = entry.path().stem().string();
