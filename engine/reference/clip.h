@@ -19,6 +19,11 @@
 // - w <= 0: a vertex behind the eye is outside plane 4 or 5 or both side planes, so clipping removes it;
 //   the pipeline still rejects any output vertex with w <= 0 (e.g. w = 0 at the origin) before dividing.
 //
+// Lines are clipped against all six planes as triangles are (22.3.6 has no guard band for lines: a wide
+// line with both ends outside one plane is not drawn, measured); points only against z (and dropped for
+// w <= 0 or a non-finite x, y), so a point whose centre is off-screen still draws its on-screen part;
+// polygon mode Point clips its triangles against z only, polygon mode Line against all planes.
+//
 // Not implemented: user clip distances, cull distances, depth clamp (which disables the z planes).
 #include "reference/pipeline.h"
 #include "reference/raster.h"
@@ -35,20 +40,36 @@ inline constexpr int kMaxClipVertices = 3 + kClipPlanes; // each plane adds at m
 struct ClipPolygonVertex {
   ClipVertex v;
   bool original = true; // an input vertex (not made by the clipper): see toWindow()
+  bool edgeflag = true; // Mesa's per-vertex edge flag: false for a vertex where an edge leaves a plane
 };
 
 struct ClipPolygon {
   std::array<ClipPolygonVertex, kMaxClipVertices> v;
-  int count = 0; // 0: rejected; else >= 3, drawn as the fan (0, i-1, i)
+  std::array<bool, kMaxClipVertices> edge{}; // edge i (v[i] -> v[i+1]) is part of an input edge
+  int count = 0;                             // 0: rejected; else >= 3, drawn as the fan (0, i-1, i)
 };
+
+inline constexpr uint32_t kAllClipPlanes = 0x3f;
+inline constexpr uint32_t kDepthClipPlanes = 0x30; // planes 4, 5
 
 // Bit p set: the position is outside plane p (lavapipe's clip mask).
 uint32_t clipCodes(const glm::vec4& p);
 
-// Clips one triangle (vertices in primitive order). Returns the number of polygon vertices (0 = nothing
-// left). Call only when the OR of the clip codes is non-zero (otherwise there is nothing to clip).
+// Clips one triangle (vertices in primitive order) against the planes in `planes` (a mask of plane bits).
+// Returns the number of polygon vertices (0 = nothing left). Call only when the OR of the clip codes
+// (masked) is non-zero (otherwise there is nothing to clip). Edge flags follow Mesa's do_clip_tri, for
+// polygon mode Line/Point: a vertex where the polygon leaves a frustum plane gets edgeflag false (the edge
+// along the plane is not drawn); one where it comes back in copies the previous vertex's flag; out.edge
+// carries the input edges' flags along.
 int clipTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const VaryingLayout& layout,
-                 ClipPolygon& out);
+                 ClipPolygon& out, uint32_t planes = kAllClipPlanes);
+
+// Clips one line (Mesa's do_clip_line): for every plane some end is outside, t0 / t1 = the largest
+// d / (d - d_other) of the ends outside it; gone when t0 + t1 >= 1 or a distance is not finite. An end
+// outside some plane is replaced by base + t * (other - base) (flat varyings: the first vertex's).
+// Returns false when nothing is left. a, b in primitive order; a replaced end has original = false.
+bool clipLine(const ClipVertex& a, const ClipVertex& b, const VaryingLayout& layout, ClipPolygonVertex& outA,
+              ClipPolygonVertex& outB);
 
 // Perspective divide and Vulkan viewport transform of the full target (x, y offset 0, depth [0, 1]) as
 // lavapipe does it: x_fb = (x * (1/w)) * (W/2) + W/2 in float32, y alike, z_fb = z * (1/w). lavapipe's

@@ -4,12 +4,23 @@
 namespace rtr::ref {
 namespace {
 
+template <class Prim>
 struct QuadJob {
   const FragmentContext* ctx;
-  const BinnedTriangle* tri;
+  const Prim* prim;
 };
 
-void interpolate(const FragmentContext& ctx, const BinnedTriangle& t, const RasterQuad& q, FragmentQuad& f) {
+bool facing(const BinnedTriangle& t) {
+  return t.setup.frontFacing;
+}
+bool facing(const BinnedLine& l) {
+  return l.frontFacing;
+}
+
+// Weights from the quad (triangle barycentrics, or (1 - t, t, 0) along a line), perspective-corrected with
+// the vertices' 1/w.
+template <class Prim>
+void interpolate(const FragmentContext& ctx, const Prim& t, const RasterQuad& q, FragmentQuad& f) {
   const int n = ctx.layout.count;
   for (int i = 0; i < 4; ++i) {
     const std::array<float, 3>& b = q.bary[i];
@@ -38,11 +49,12 @@ void interpolate(const FragmentContext& ctx, const BinnedTriangle& t, const Rast
   }
 }
 
+template <class Prim>
 void shadeQuad(void* user, const RasterQuad& q) {
-  const QuadJob& job = *static_cast<const QuadJob*>(user);
+  const QuadJob<Prim>& job = *static_cast<const QuadJob<Prim>*>(user);
   const FragmentContext& ctx = *job.ctx;
   const gfx::PipelineDesc& desc = *ctx.desc;
-  const bool front = job.tri->setup.frontFacing;
+  const bool front = facing(*job.prim);
   Framebuffer& fb = *ctx.fb;
 
   std::array<uint8_t, 4> mask;
@@ -60,7 +72,7 @@ void shadeQuad(void* user, const RasterQuad& q) {
   f.x = q.x, f.y = q.y;
   f.liveMask = live;
   f.frontFacing = front;
-  interpolate(ctx, *job.tri, q, f);
+  interpolate(ctx, *job.prim, q, f);
   FragmentQuadOutput out;
   ctx.fragment->run(f, out);
 
@@ -86,8 +98,13 @@ void shadeQuad(void* user, const RasterQuad& q) {
 } // namespace
 
 void shadeTriangle(const FragmentContext& ctx, const BinnedTriangle& tri, const PixelRect& tile) {
-  QuadJob job{&ctx, &tri};
-  traverseTriangle(tri.setup, tile, shadeQuad, &job);
+  QuadJob<BinnedTriangle> job{&ctx, &tri};
+  traverseTriangle(tri.setup, tile, shadeQuad<BinnedTriangle>, &job);
+}
+
+void shadeLinePoint(const FragmentContext& ctx, const BinnedLine& line, const PixelRect& tile) {
+  QuadJob<BinnedLine> job{&ctx, &line};
+  traverseLinePoint(line.setup, tile, shadeQuad<BinnedLine>, &job);
 }
 
 } // namespace rtr::ref

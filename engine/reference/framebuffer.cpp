@@ -255,6 +255,15 @@ void writeColorBytes(gfx::ColorFormat format, const uint8_t* px, uint8_t writeMa
     if (writeMask & (1u << c)) std::memcpy(dst + c * bpc, px + c * bpc, bpc);
 }
 
+namespace {
+// The mean of four bytes rounded to nearest with halves to even, as lavapipe's resolve rounds (measured:
+// a mean of 0.5 reads 0, of 127.5 reads 128): the float mean converted with round-to-nearest-even.
+uint8_t meanOfFour(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+  const uint32_t sum = a + b + c + d, q = sum >> 2, r = sum & 3;
+  return uint8_t(q + (r > 2 || (r == 2 && (q & 1))));
+}
+} // namespace
+
 Image Framebuffer::resolve(int target) const {
   const uint32_t w = desc_.width, h = desc_.height, ns = desc_.samples;
   if (target < 0 || target >= desc_.colorCount) return Image{};
@@ -275,15 +284,15 @@ Image Framebuffer::resolve(int target) const {
         for (int c = 0; c < 3; ++c)
           im.u8[p * 4 + c] = encodeSrgb8(0.25f * (decodeSrgb8(s[c]) + decodeSrgb8(s[4 + c]) +
                                                   decodeSrgb8(s[8 + c]) + decodeSrgb8(s[12 + c])));
-        im.u8[p * 4 + 3] = uint8_t((s[3] + s[7] + s[11] + s[15] + 2) >> 2);
+        im.u8[p * 4 + 3] = meanOfFour(s[3], s[7], s[11], s[15]);
       }
       return im;
     }
-    // UNORM: mean of the four stored bytes, rounded to nearest (halves up).
+    // UNORM: mean of the four stored bytes, rounded to nearest, halves to even.
     for (size_t p = 0; p < pixels; ++p) {
       const uint8_t* s = &buf[p * 16];
       for (int c = 0; c < 4; ++c)
-        im.u8[p * 4 + c] = uint8_t((s[c] + s[4 + c] + s[8 + c] + s[12 + c] + 2) >> 2);
+        im.u8[p * 4 + c] = meanOfFour(s[c], s[4 + c], s[8 + c], s[12 + c]);
     }
     return im;
   }

@@ -1,10 +1,9 @@
 // The reference pipeline's draw driver: validation, vertex shading once per unique vertex, primitive
-// assembly, geometry stage, clipping, setup and binning, then tiles in parallel. See pipeline.h.
+// assembly, geometry stage, clipping, setup and binning, then tiles in parallel. See pipeline.h. Lines,
+// points and polygon modes: lines_pipeline.cpp.
 #include "reference/pipeline.h"
 
-#include "reference/clip.h"
-#include "reference/fragments.h"
-#include "reference/thread_pool.h"
+#include "reference/pipeline_impl.h"
 
 #include <algorithm>
 #include <atomic>
@@ -14,28 +13,24 @@
 namespace rtr::ref {
 namespace {
 
-constexpr int32_t kTileSize = 64;               // even, so tiles partition the 2x2 quads
 constexpr uint32_t kBatchVertices = 1u << 16;   // vertex store per batch of instances
 constexpr uint32_t kChunkPrimitives = 1u << 15; // primitives set up and binned per round
 constexpr uint32_t kVertexBlock = 256;
 
 using Topology = gfx::PrimitiveTopology;
 
-uint32_t triangleCount(Topology t, uint32_t n) {
-  if (t == Topology::TriangleList) return n / 3;
-  return n >= 3 ? n - 2 : 0;
-}
-
-// Positions in the vertex/index stream of triangle i, in Vulkan's order for the first-vertex provoking
-// mode (the default): strips (i, i+1+i%2, i+2-i%2), fans (i+1, i+2, 0); vertex 0 provokes.
-std::array<uint32_t, 3> trianglePositions(Topology t, uint32_t i) {
+uint32_t primitiveCount(Topology t, uint32_t n) {
   switch (t) {
-  case Topology::TriangleStrip:
-    return {i, i + 1 + (i & 1), i + 2 - (i & 1)};
-  case Topology::TriangleFan:
-    return {i + 1, i + 2, 0};
+  case Topology::PointList:
+    return n;
+  case Topology::LineList:
+    return n / 2;
+  case Topology::LineStrip:
+    return n >= 2 ? n - 1 : 0;
+  case Topology::TriangleList:
+    return n / 3;
   default:
-    return {3 * i, 3 * i + 1, 3 * i + 2};
+    return n >= 3 ? n - 2 : 0;
   }
 }
 
@@ -48,11 +43,12 @@ Result<void> validate(const Framebuffer& fb, const DrawCall& call) {
     return fail("draw without state, vertex or fragment stage");
   const gfx::PipelineDesc& d = *call.desc;
   const Topology t = d.inputAssembly.topology;
-  if (t != Topology::TriangleList && t != Topology::TriangleStrip && t != Topology::TriangleFan)
-    return fail(std::string("topology ") + gfx::name(t) + " is not implemented (triangles only)");
-  if (d.raster.polygon != gfx::PolygonMode::Fill)
-    return fail(std::string("polygon mode ") + gfx::name(d.raster.polygon) +
-                " is not implemented (fill only)");
+  if (t >= Topology::Count) return fail("unknown topology");
+  if (d.raster.polygon >= gfx::PolygonMode::Count) return fail("unknown polygon mode");
+  if (call.geometry && !isTriangles(t))
+    return fail(std::string("a geometry stage with topology ") + gfx::name(t) + " (triangles only)");
+  if (!(d.raster.lineWidth > 0.0f && d.raster.lineWidth <= kMaxPointSize))
+    return fail("line width " + std::to_string(d.raster.lineWidth) + " is outside (0, 255]");
   if (d.raster.depthClamp) return fail("depth clamp is not implemented");
   if (d.raster.depthBias) return fail("depth bias is not implemented");
   if (d.multisample.sampleShading) return fail("sample shading is not implemented");
@@ -72,39 +68,13 @@ Result<void> validate(const Framebuffer& fb, const DrawCall& call) {
 
 } // namespace
 
-struct Device::Impl {
-  explicit Impl(unsigned threads) : pool(threads) {}
-
-  struct Worker {
-    std::vector<BinnedTriangle> tris;
-    std::vector<std::vector<uint32_t>> bins; // per tile: indices into tris, primitive order
-    std::vector<std::array<ClipVertex, 3>> gsOut;
-  };
-
-  ThreadPool pool;
-  std::vector<Worker> workers;
-  std::vector<uint32_t> slotAt;      // per stream position: slot of its vertex
-  std::vector<uint32_t> indexOfSlot; // gl_VertexIndex of each slot
-  std::vector<ClipVertex> store;     // [instance in batch][slot]
-  std::unordered_map<uint32_t, uint32_t> sparse;
-  std::vector<uint32_t> dense;
-
-  // Per draw.
-  Framebuffer* fb = nullptr;
-  const DrawCall* call = nullptr;
-  int32_t tilesX = 0, tilesY = 0;
-  float halfW = 0, halfH = 0;
-  bool fma = false;
-  RasterTarget target;
-  RasterFaceState face;
-
-  void buildSlots(const DrawCall& c);
-  void shadeVertices(uint32_t instance0, uint32_t instances);
-  void setupRange(Worker& w, uint32_t instance0, uint32_t prim0, uint32_t prim1, uint32_t perInstance);
-  void processTriangle(Worker& w, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c);
-  void emit(Worker& w, const ClipPolygonVertex* const v[3]);
-  void rasterTiles(const FragmentContext& ctx);
-};
+void Device::Impl::clearWorkers() {
+  for (Worker& w : workers) {
+    for (auto& b : w.bins) b.clear();
+    w.tris.clear();
+    w.lines.clear();
+  }
+}
 
 void Device::Impl::buildSlots(const DrawCall& c) {
   slotAt.resize(c.count);
@@ -202,8 +172,12 @@ void Device::Impl::setupRange(Worker& w, uint32_t instance0, uint32_t prim0, uin
   const Topology topo = call->desc->inputAssembly.topology;
   for (uint32_t g = prim0; g < prim1; ++g) {
     const uint32_t inst = g / perInstance - instance0, prim = g % perInstance;
-    const std::array<uint32_t, 3> pos = trianglePositions(topo, prim);
     const ClipVertex* base = store.data() + size_t(inst) * unique;
+    if (!isTriangles(topo) || call->desc->raster.polygon != gfx::PolygonMode::Fill) {
+      processPrimitive(w, prim, base);
+      continue;
+    }
+    const std::array<uint32_t, 3> pos = trianglePositions(topo, prim);
     const ClipVertex &a = base[slotAt[pos[0]]], &b = base[slotAt[pos[1]]], &c = base[slotAt[pos[2]]];
     if (!call->geometry) {
       processTriangle(w, a, b, c);
@@ -226,7 +200,8 @@ void Device::Impl::rasterTiles(const FragmentContext& ctx) {
       const PixelRect rect{tx * kTileSize, ty * kTileSize, (tx + 1) * kTileSize, (ty + 1) * kTileSize};
       // Workers' setup ranges are consecutive primitive ranges, so this is primitive order.
       for (Worker& w : workers)
-        for (uint32_t id : w.bins[t]) shadeTriangle(ctx, w.tris[id], rect);
+        for (uint32_t id : w.bins[t])
+          linesKind ? shadeLinePoint(ctx, w.lines[id], rect) : shadeTriangle(ctx, w.tris[id], rect);
     }
   });
 }
@@ -242,7 +217,7 @@ unsigned Device::threads() const {
 Result<void> Device::draw(Framebuffer& fb, const DrawCall& call) {
   RTR_TRY(validate(fb, call));
   const gfx::PipelineDesc& desc = *call.desc;
-  const uint32_t perInstance = triangleCount(desc.inputAssembly.topology, call.count);
+  const uint32_t perInstance = primitiveCount(desc.inputAssembly.topology, call.count);
   if (perInstance == 0 || call.instanceCount == 0 || desc.raster.rasterizerDiscard) return {};
 
   Impl& m = *impl_;
@@ -254,12 +229,10 @@ Result<void> Device::draw(Framebuffer& fb, const DrawCall& call) {
   m.fma = viewportUsesFma();
   m.target = {fb.width(), fb.height(), fb.samples()};
   m.face = {desc.raster.cull, desc.raster.front};
+  m.linesKind = !isTriangles(desc.inputAssembly.topology) || desc.raster.polygon != gfx::PolygonMode::Fill;
   m.workers.resize(m.pool.size());
-  for (Impl::Worker& w : m.workers) {
-    w.bins.resize(size_t(m.tilesX) * m.tilesY);
-    for (auto& b : w.bins) b.clear();
-    w.tris.clear();
-  }
+  for (Impl::Worker& w : m.workers) w.bins.resize(size_t(m.tilesX) * m.tilesY);
+  m.clearWorkers();
 
   FragmentContext ctx;
   ctx.fb = &fb, ctx.desc = &desc, ctx.fragment = call.fragment, ctx.layout = call.varyings;
@@ -282,10 +255,7 @@ Result<void> Device::draw(Framebuffer& fb, const DrawCall& call) {
         m.setupRange(m.workers[w], i0, a, b, perInstance);
       });
       m.rasterTiles(ctx);
-      for (Impl::Worker& w : m.workers) {
-        for (auto& b : w.bins) b.clear();
-        w.tris.clear();
-      }
+      m.clearWorkers();
     }
   }
   return {};

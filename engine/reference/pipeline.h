@@ -3,11 +3,12 @@
 // as the Vulkan specification defines them and lavapipe 22.3.6 implements them.
 //
 //   vertex stage (C++ twin)       -> ClipVertex: clip-space position + varyings
-//   primitive assembly            -> triangle list / strip / fan, indexed or not, instanced
+//   primitive assembly            -> points, line list / strip, triangle list / strip / fan, indexed or
+//                                    not, instanced
 //   geometry stage (optional)     -> 0..n triangles per input triangle, order preserved (§3.5)
 //   clipping (clip.h)             -> against x, y in [-w, w] and z in [0, w] in float32, no guard band
-//                                    (lavapipe clips; DESIGN.md), new vertices' attributes linear in clip
-//                                    space; w <= 0 never reaches the divide
+//                                    (lavapipe clips; DESIGN.md; points: z only), new vertices'
+//                                    attributes linear in clip space; w <= 0 never reaches the divide
 //   perspective divide, viewport  -> framebuffer pixels, y down, depth range [0, 1]
 //   rasterizer (raster.h)         -> 8 sub-pixel bits, top-left rule, Vulkan facing, 2x2 quads
 //   interpolation                 -> at pixel centres: perspective-correct, noperspective or flat
@@ -17,12 +18,18 @@
 //   merger (merger.h)             -> depth/stencil, blend, write masks; MSAA per sample
 //
 // Threads: the framebuffer is split into tiles (bins); each worker rasterizes, shades and merges the
-// triangles touching its tiles in primitive order, so the result is the same for any thread count and
-// equals submission order, as Vulkan's primitive-order rule requires for blending.
+// triangles (lines, points) touching its tiles in primitive order, so the result is the same for any
+// thread count and equals submission order, as Vulkan's primitive-order rule requires for blending.
 //
-// Not implemented: lines and points (draws with those topologies or polygon modes fail with one line),
-// depth clamp and depth bias, user clip distances, centroid interpolation, sample shading, scissor and
-// viewports other than the whole target, primitive restart, tessellation, transform feedback.
+// Lines and points (lines.h, lines_pipeline.cpp), as lavapipe 22.3.6 draws them: PointList, LineList,
+// LineStrip, and polygon mode Line / Point for triangle topologies (also for geometry-stage output).
+// Rectangular lines of any lineWidth (Vulkan's non-strict default lines), gl_PointSize squares, clipping
+// (lines: all planes; points: z only), the draw module's order for polygon modes (clip, cull by the float
+// determinant, then each triangle's edges or vertices), flat = provoking vertex, MSAA per sample.
+//
+// Not implemented: depth clamp and depth bias, user clip distances, centroid interpolation, sample
+// shading, scissor and viewports other than the whole target, primitive restart, tessellation, transform
+// feedback, line stipple, Bresenham and smooth lines, point sprites (gl_PointCoord).
 #include "core/result.h"
 #include "gfx/pipeline_desc.h"
 #include "reference/framebuffer.h"
@@ -51,6 +58,7 @@ struct VaryingLayout {
 struct ClipVertex {
   glm::vec4 position{0.0f};
   std::array<float, kMaxVaryings> varyings = {};
+  float pointSize = 1.0f; // gl_PointSize: read for points (PointList, polygon mode Point) only
 };
 
 // Programmable stages: C++ twins of GLSL shaders. Implementations must be thread-safe (const, no state

@@ -5,9 +5,10 @@
 //
 // The target is what desc.targets and desc.multisample.samples say: colour target 0 (RGBA8_UNORM in this
 // suite, so stored bytes are the written values with no sRGB step) and an optional depth attachment.
-// The shaders are passthrough: position and colour unchanged, colour interpolated `smooth` (the suite
-// gives the three vertices of a triangle the same colour, so the provoking-vertex convention and the
-// interpolation weights cannot change what is written).
+// The shaders are passthrough: position, colour and point size unchanged, colour interpolated `smooth`
+// (the suite gives the vertices of a primitive the same colour, so the provoking-vertex convention and
+// the interpolation weights cannot change what is written). desc.inputAssembly.topology and
+// desc.raster.polygon/lineWidth select points, lines or triangles.
 //
 // Two implementations: Vulkan (lavapipe, with the validation layer on; every draw reports the validation
 // messages it produced) and the CPU reference pipeline (engine/reference).
@@ -26,6 +27,7 @@ namespace rtr::rules {
 struct ClipVertex {
   glm::vec4 position{0.0f}; // clip space: x right, y down, z in [0, w]
   glm::vec4 color{1.0f};    // linear = stored (UNORM target)
+  float pointSize = 1.0f;   // gl_PointSize (written for every topology; used by points)
 };
 
 struct DrawRequest {

@@ -43,6 +43,24 @@ TEST_P(Msaa, StandardSampleLocationsOnAVerticalEdge) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(im.u8[im.index(8, 3 + 3 * i, 0)], levels[i]) << "band " << i;
 }
 
+// The resolve rounds a mean that falls exactly between two levels to the even one (lavapipe converts the
+// float mean with round-to-nearest-even): two of four samples (a left edge at x = 8.5, see above) holding
+// byte c give c/2: 1 -> 0.5 -> 0, 3 -> 1.5 -> 2, 5 -> 2.5 -> 2, 255 -> 127.5 -> 128.
+TEST_P(Msaa, ResolveRoundsHalvesToEven) {
+  DrawRequest r = makeRequest(32, 32, Blend::Off, 4);
+  const int bytes[4] = {1, 3, 5, 255};
+  for (int i = 0; i < 4; ++i) {
+    const double x0 = 8.5, y0 = 2.0 + 3.0 * i, y1 = y0 + 3.0;
+    const glm::vec4 c(float(bytes[i]) / 255.0f, 0.0f, 0.0f, 1.0f);
+    addTriangle(r, {{{x0, y0}, {x0, y1}, {24, y0}}}, c);
+    addTriangle(r, {{{24, y0}, {x0, y1}, {24, y1}}}, c);
+  }
+  const Image im = render(r);
+  ASSERT_FALSE(im.empty());
+  const int want[4] = {0, 2, 2, 128};
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(im.u8[im.index(8, 3 + 3 * i, 0)], want[i]) << "byte " << bytes[i];
+}
+
 // The same along a horizontal (top) edge at y = 8 + o, through the sample rows 1/8, 3/8, 5/8, 7/8.
 TEST_P(Msaa, StandardSampleLocationsOnAHorizontalEdge) {
   DrawRequest r = makeRequest(32, 32, Blend::Off, 4);

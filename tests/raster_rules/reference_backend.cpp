@@ -1,5 +1,5 @@
 // The CPU reference side of the harness (harness.h): ref::Device::draw with C++ passthrough stages, the
-// twins of the Vulkan side's GLSL (position and colour unchanged, colour `smooth`).
+// twins of the Vulkan side's GLSL (position, point size and colour unchanged, colour `smooth`).
 #include "harness.h"
 #include "reference/framebuffer.h"
 #include "reference/pipeline.h"
@@ -13,6 +13,7 @@ public:
   void run(uint32_t vertexIndex, uint32_t, ref::ClipVertex& out) const override {
     const ClipVertex& v = vertices_[vertexIndex];
     out.position = v.position;
+    out.pointSize = v.pointSize;
     for (int c = 0; c < 4; ++c) out.varyings[size_t(c)] = v.color[c];
   }
 

@@ -1,6 +1,6 @@
 // The Vulkan side of the harness (harness.h): lavapipe under the validation layer. Pipelines come from
 // vk::createGraphicsPipeline with a raw vertex input (one interleaved binding: vec4 position at location
-// 0, vec4 colour at location 1), since the engine's stream table (gfx::kVertexStreams) has vec3 positions.
+// 0, vec4 colour at location 1, float point size at location 2), since the engine's stream table (gfx::kVertexStreams) has vec3 positions.
 #include "harness.h"
 #include "shader/compiler.h"
 #include "vk/check.h"
@@ -20,9 +20,11 @@ namespace {
 constexpr const char* kVertexShader = R"(#version 450
 layout(location = 0) in vec4 inPosition;
 layout(location = 1) in vec4 inColor;
+layout(location = 2) in float inPointSize;
 layout(location = 0) out vec4 vColor;
 void main() {
   gl_Position = inPosition;
+  gl_PointSize = inPointSize;
   vColor = inColor;
 }
 )";
@@ -120,6 +122,7 @@ private:
     info.vertexInput.attributes.push_back(
         {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ClipVertex, position)});
     info.vertexInput.attributes.push_back({1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ClipVertex, color)});
+    info.vertexInput.attributes.push_back({2, 0, VK_FORMAT_R32_SFLOAT, offsetof(ClipVertex, pointSize)});
     info.desc = desc;
     info.layout = layout_.get();
     info.name = "rules pipeline";

@@ -19,6 +19,7 @@ class ArrayVertex final : public VertexStage {
 public:
   std::vector<glm::vec4> pos;
   std::vector<std::array<float, 4>> var;
+  std::vector<float> sizes; // gl_PointSize per vertex (empty: 1)
   float dx = 0.0f;
   bool instanceVarying = false; // varying 3 := gl_InstanceIndex
   mutable std::atomic<int> calls{0};
@@ -28,6 +29,7 @@ public:
     out.position.x += dx * float(ii) * out.position.w;
     for (int j = 0; j < 4; ++j) out.varyings[j] = var.empty() ? 0.0f : var[vi][j];
     if (instanceVarying) out.varyings[3] = float(ii);
+    out.pointSize = sizes.empty() ? 1.0f : sizes[vi];
   }
 };
 
@@ -283,19 +285,70 @@ TEST(Pipeline, UnsupportedStateFailsWithOneLine) {
   DrawCall call;
   call.vertex = &vs, call.fragment = &fs, call.count = 3;
   gfx::PipelineDesc lines = descFor(fb, gfx::PrimitiveTopology::LineList);
+  lines.raster.lineWidth = 0.0f;
   call.desc = &lines;
   Result<void> r = dev.draw(fb, call);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("line-list"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("line width"), std::string::npos) << r.error().message;
   EXPECT_EQ(r.error().message.find('\n'), std::string::npos);
-  gfx::PipelineDesc wire = descFor(fb);
-  wire.raster.polygon = gfx::PolygonMode::Line;
-  call.desc = &wire;
+  gfx::PipelineDesc clamp = descFor(fb);
+  clamp.raster.depthClamp = true;
+  call.desc = &clamp;
   EXPECT_FALSE(dev.draw(fb, call).ok());
   gfx::PipelineDesc msaa = descFor(fb);
   msaa.multisample.samples = 4;
   call.desc = &msaa;
   EXPECT_FALSE(dev.draw(fb, call).ok());
+}
+
+// Lines, line strips, points and polygon mode Line over many tiles, with depth test and 50 % blending
+// (order-dependent): byte-identical for 1, 2 and 3 threads.
+TEST(Pipeline, ThreadCountDoesNotChangeLinesAndPoints) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> u(-1.3f, 1.3f), z(0.0f, 1.0f), c(0.0f, 1.0f), size(1.0f, 6.0f);
+  ArrayVertex vs;
+  for (int i = 0; i < 3 * 300; ++i) {
+    vs.pos.push_back({u(rng), u(rng), z(rng), 1.0f});
+    vs.var.push_back({c(rng), c(rng), c(rng), 0.5f});
+    vs.sizes.push_back(size(rng));
+  }
+  VaryingColor fs;
+  struct Case {
+    gfx::PrimitiveTopology topology;
+    gfx::PolygonMode polygon;
+    float width;
+  };
+  const Case cases[] = {{gfx::PrimitiveTopology::LineList, gfx::PolygonMode::Fill, 1.0f},
+                        {gfx::PrimitiveTopology::LineStrip, gfx::PolygonMode::Fill, 2.5f},
+                        {gfx::PrimitiveTopology::PointList, gfx::PolygonMode::Fill, 1.0f},
+                        {gfx::PrimitiveTopology::TriangleList, gfx::PolygonMode::Line, 1.0f}};
+  for (const Case& k : cases) {
+    std::vector<std::vector<uint8_t>> results;
+    for (unsigned threads : {1u, 2u, 3u}) {
+      Framebuffer fb = makeFb(203, 157, gfx::ColorFormat::RGBA8_SRGB, gfx::DepthFormat::D32_SFLOAT);
+      gfx::PipelineDesc d = descFor(fb, k.topology);
+      d.raster.polygon = k.polygon;
+      d.raster.lineWidth = k.width;
+      d.depthStencil.depthTest = true, d.depthStencil.depthWrite = true;
+      d.depthStencil.depthCompare = gfx::CompareOp::LessOrEqual;
+      d.blend.targets[0] = gfx::blendOver();
+      Device dev(threads);
+      DrawCall call;
+      call.desc = &d, call.vertex = &vs, call.fragment = &fs, call.count = uint32_t(vs.pos.size());
+      call.varyings = layout(4);
+      ASSERT_TRUE(dev.draw(fb, call).ok());
+      std::vector<uint8_t> bytes;
+      for (uint32_t y = 0; y < 157; ++y)
+        for (uint32_t x = 0; x < 203; ++x)
+          bytes.insert(bytes.end(), fb.colorBytes(0, x, y, 0), fb.colorBytes(0, x, y, 0) + 4);
+      results.push_back(bytes);
+    }
+    size_t drawn = 0;
+    for (size_t i = 0; i < results[0].size(); i += 4) drawn += results[0][i + 3] != 0;
+    EXPECT_GT(drawn, size_t(1000)) << gfx::name(k.topology); // the draw really covers pixels
+    EXPECT_TRUE(results[0] == results[1]) << gfx::name(k.topology) << " " << gfx::name(k.polygon);
+    EXPECT_TRUE(results[0] == results[2]) << gfx::name(k.topology) << " " << gfx::name(k.polygon);
+  }
 }
 
 } // namespace

@@ -21,7 +21,7 @@ size_t append(std::vector<uint8_t>& bytes, const std::vector<T>& values) {
 } // namespace
 
 int GltfFile::addMesh(const std::vector<glm::vec3>& positions, const std::vector<uint16_t>& indices,
-                      int material) {
+                      int material, int mode) {
   std::vector<float> flat;
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto& p : positions) {
@@ -46,6 +46,7 @@ int GltfFile::addMesh(const std::vector<glm::vec3>& positions, const std::vector
                         {"max", {hi.x, hi.y, hi.z}}});
   json primitive = {{"attributes", {{"POSITION", indexAccessor + 1}}}, {"indices", indexAccessor}};
   if (material >= 0) primitive["material"] = material;
+  if (mode != 4) primitive["mode"] = mode;
   meshes_.push_back({{"primitives", json::array({primitive})}});
   return int(meshes_.size()) - 1;
 }

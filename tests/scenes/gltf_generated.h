@@ -23,7 +23,9 @@ namespace gltftest = scene::gltftest;
 // importer then computes flat normals). Nodes are scene roots unless listed as another node's child.
 class GltfFile {
 public:
-  int addMesh(const std::vector<glm::vec3>& positions, const std::vector<uint16_t>& indices, int material);
+  // mode: glTF primitive mode (0 POINTS, 1 LINES, 3 LINE_STRIP, 4 TRIANGLES, 5 TRIANGLE_STRIP, 6 FAN).
+  int addMesh(const std::vector<glm::vec3>& positions, const std::vector<uint16_t>& indices, int material,
+              int mode = 4);
   int addMaterial(const json& material);
   int addNode(const json& node);
   int addCamera(const json& camera);

@@ -180,6 +180,50 @@ TEST_P(GltfRender, UnlitQuadStoresTheEncodedBaseColour) {
                              << ", " << int(image.u8[1]) << ", " << int(image.u8[2]);
 }
 
+// glTF POINTS and LINES (Vulkan point and line lists, note §2.4 "points and lines"), unlit: a size-1 point
+// covers the one pixel whose square contains its projection; a width-1 line through a row covers exactly
+// that row between its ends. Positions are chosen so no projection is within 0.1 px of a pixel boundary
+// (checked here), so the answers do not depend on tie rules.
+TEST_P(GltfRender, PointsAndLinesCoverTheirPixels) {
+  const glm::vec3 c(0.2f, 1.0f, 0.4f);
+  // World units per pixel at the camera's distance 3 (180 px tall frame), to aim at pixel positions.
+  const float perPixel = 3.0f * std::tan(kYfov / 2) / 90.0f;
+  const auto at = [&](float px, float py) { return glm::vec3((px - 160) * perPixel, (90 - py) * perPixel, 0); };
+  const std::vector<glm::vec3> points = {at(138.5f, 70.5f), at(190.4f, 103.6f), at(165.7f, 52.3f)};
+  const std::vector<glm::vec3> line = {at(100.2f, 123.3f), at(220.8f, 123.3f)};
+  GltfFile g;
+  addFrontCamera(g);
+  const int m = g.addMaterial(gltfgen::unlitMaterial(glm::vec4(c, 1)));
+  g.addNode({{"mesh", g.addMesh(points, {0, 1, 2}, m, 0)}});
+  g.addNode({{"mesh", g.addMesh(line, {0, 1}, m, 1)}});
+  Image image = renderFile(g.write("points-lines.gltf"), frame());
+  ASSERT_EQ(image.width * image.height, 320 * 180);
+  const auto isColour = [&](int x, int y) {
+    return std::abs(image.u8[image.index(x, y, 1)] - gltfgen::srgbByte(c.g)) <= 1.0 &&
+           std::abs(image.u8[image.index(x, y, 0)] - gltfgen::srgbByte(c.r)) <= 1.0;
+  };
+  const auto away = [](float v) { return std::abs(v - std::round(v)) >= 0.1f; };
+  long covered = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) covered += isColour(x, y);
+  long expected = 0;
+  for (const glm::vec2& p : projectFront(points)) {
+    ASSERT_TRUE(away(p.x) && away(p.y)) << p.x << "," << p.y;
+    EXPECT_TRUE(isColour(int(std::floor(p.x)), int(std::floor(p.y)))) << "point at " << p.x << "," << p.y;
+    ++expected;
+  }
+  const auto ends = projectFront(line);
+  ASSERT_TRUE(away(ends[0].y)) << ends[0].y;
+  const int row = int(std::floor(ends[0].y));
+  for (int x = int(std::ceil(ends[0].x)) + 1; x < int(std::floor(ends[1].x)) - 1; ++x) {
+    EXPECT_TRUE(isColour(x, row)) << "line pixel " << x << "," << row;
+    EXPECT_FALSE(isColour(x, row - 1) || isColour(x, row + 1)) << "a width-1 line covers one row, at x " << x;
+  }
+  expected += long(std::floor(ends[1].x)) - long(std::floor(ends[0].x)) + 1;
+  // Nothing else is drawn: the line's end pixels are the only ones not decided above.
+  EXPECT_LE(std::abs(covered - expected), 2) << covered << " coloured pixels, expected about " << expected;
+}
+
 // alphaMode MASK, alphaCutoff 0.5: the quad with alpha 0.4 (left) is discarded entirely, the background
 // there stays the clear colour byte for byte; the one with alpha 0.6 (right) is drawn with its colour.
 TEST_P(GltfRender, AlphaMaskDiscardsBelowTheCutoff) {
