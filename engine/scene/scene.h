@@ -4,7 +4,9 @@
 // Loaders (scene/load.h): parseSceneJson (rtr JSON), importGltf (glTF 2.0), loadScene picks by extension.
 #include "gfx/pipeline_desc.h"
 #include "gfx/vertex.h"
+#include "scene/animation.h"
 
+#include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -17,12 +19,24 @@
 
 namespace rtr::scene {
 
+// Morphing (note §4.5): per-vertex offsets added with a weight, p = p_0 + Σ_k w_k Δp_k.
+struct MorphTarget {
+  std::vector<glm::vec3> position; // Δp per vertex (empty: the target does not move positions)
+  std::vector<glm::vec3> normal;   // Δn per vertex (empty: normals unchanged)
+};
+
 struct Mesh {
   std::string name;
   std::vector<gfx::Vertex> vertices;
   std::vector<uint32_t> indices; // empty: non-indexed, vertices taken in order
   gfx::PrimitiveTopology topology = gfx::PrimitiveTopology::TriangleList;
-  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // model-space AABB of the vertices
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // model-space AABB of the vertices (rest pose)
+  // Vertex blending (§4.4): per vertex up to four joints (indices into the Skin's joint list) and their
+  // weights, summing to 1. Both empty: not skinned.
+  std::vector<glm::u16vec4> joints;
+  std::vector<glm::vec4> weights;
+  std::vector<MorphTarget> morphTargets;
+  std::vector<float> defaultWeights; // one per morph target (glTF mesh.weights), else zeros
 };
 
 // Where the shading equation is evaluated (note §2.3.2, §5.5.1).
@@ -58,6 +72,12 @@ struct Object {
   int material = -1; // index into Scene::materials
   // Model transform(s) to world. More than one: the mesh is drawn instanced (note §3.4), one draw call.
   std::vector<glm::mat4> transforms{glm::mat4(1.0f)};
+  int node = -1; // index into Scene::nodes: poseAt() sets transforms = {world(node)}
+  // Index into Scene::skins: the mesh's vertices are blended by that skin's joint matrices (which are in
+  // world space), and the object's own transform is not applied (glTF 2.0 §3.7.3.3).
+  int skin = -1;
+  SkinningMethod skinning = SkinningMethod::Linear;
+  std::vector<float> morphWeights; // current weights, one per morph target of the mesh (poseAt() sets them)
 };
 
 enum class ProjectionType : uint8_t { Perspective, Orthographic };
@@ -88,6 +108,9 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<Camera> cameras;
   std::vector<DirectionalLight> lights;
+  std::vector<Node> nodes;           // the transform hierarchy (glTF nodes; JSON objects with a parent)
+  std::vector<Skin> skins;
+  std::vector<Animation> animations;
   glm::vec3 ambient{0.03f};            // ambient term: L_o += ambient ⊗ c_diff
   std::optional<glm::vec4> clearColor; // linear RGBA; absent = the command's --clear or its default
   std::vector<std::string> warnings;   // non-fatal notes from loading (e.g. textures not yet supported)
