@@ -17,8 +17,8 @@ struct Image {
   // For U8: true when the bytes are sRGB-encoded (an sRGB target), false for UNORM. Informational:
   // comparisons work on stored values, as goldens are stored values.
   bool srgb = true;
-  std::vector<uint8_t> u8;  // width*height*4 when type == U8
-  std::vector<float> f32;   // width*height*4 when type == F32
+  std::vector<uint8_t> u8; // width*height*4 when type == U8
+  std::vector<float> f32;  // width*height*4 when type == F32
 
   static Image makeU8(int w, int h, bool srgbEncoded = true) {
     Image im;
@@ -40,7 +40,9 @@ struct Image {
   }
 
   bool empty() const { return width <= 0 || height <= 0; }
-  size_t index(int x, int y, int c = 0) const { return (size_t(y) * size_t(width) + size_t(x)) * 4 + size_t(c); }
+  size_t index(int x, int y, int c = 0) const {
+    return (size_t(y) * size_t(width) + size_t(x)) * 4 + size_t(c);
+  }
   // Stored channel value as a float: U8 bytes map to [0,1] by /255 (no decoding), floats as they are.
   float channel(int x, int y, int c) const {
     return type == PixelType::U8 ? float(u8[index(x, y, c)]) * (1.0f / 255.0f) : f32[index(x, y, c)];

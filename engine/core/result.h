@@ -9,10 +9,13 @@
 namespace rtr {
 
 struct Error {
-  std::string message; // one line; starts with "file:line:column: " or "file: $.json.path: " when a file is involved
+  std::string
+      message; // one line; starts with "file:line:column: " or "file: $.json.path: " when a file is involved
 };
 
-inline Error makeError(std::string message) { return Error{std::move(message)}; }
+inline Error makeError(std::string message) {
+  return Error{std::move(message)};
+}
 
 template <class T>
 class [[nodiscard]] Result {
@@ -55,8 +58,8 @@ private:
 } // namespace rtr
 
 // Propagates an error from an expression returning Result<...>; for functions returning Result.
-#define RTR_TRY(expr)                                                                                         \
-  do {                                                                                                        \
-    auto&& rtr_try_result_ = (expr);                                                                          \
-    if (!rtr_try_result_.ok()) return rtr_try_result_.error();                                                \
+#define RTR_TRY(expr)                                                                                        \
+  do {                                                                                                       \
+    auto&& rtr_try_result_ = (expr);                                                                         \
+    if (!rtr_try_result_.ok()) return rtr_try_result_.error();                                               \
   } while (0)

@@ -8,28 +8,71 @@
 // hashed bytewise: it is the pipeline-cache key. The Vulkan backend translates the enums through tables
 // (vk/pipeline_tables.h); the CPU reference backend interprets the same enums directly.
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <string_view>
-#include <cstdint>
 #include <type_traits>
 
 namespace rtr::gfx {
 
 inline constexpr int kMaxColorTargets = 4;
 
-enum class PrimitiveTopology : uint8_t { PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan, Count };
+enum class PrimitiveTopology : uint8_t {
+  PointList,
+  LineList,
+  LineStrip,
+  TriangleList,
+  TriangleStrip,
+  TriangleFan,
+  Count
+};
 enum class PolygonMode : uint8_t { Fill, Line, Point, Count };
 enum class CullMode : uint8_t { None, Front, Back, FrontAndBack, Count };
 enum class FrontFace : uint8_t { CounterClockwise, Clockwise, Count };
-enum class CompareOp : uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always, Count };
+enum class CompareOp : uint8_t {
+  Never,
+  Less,
+  Equal,
+  LessOrEqual,
+  Greater,
+  NotEqual,
+  GreaterOrEqual,
+  Always,
+  Count
+};
 enum class StencilOp : uint8_t {
-  Keep, Zero, Replace, IncrementAndClamp, DecrementAndClamp, Invert, IncrementAndWrap, DecrementAndWrap, Count
+  Keep,
+  Zero,
+  Replace,
+  IncrementAndClamp,
+  DecrementAndClamp,
+  Invert,
+  IncrementAndWrap,
+  DecrementAndWrap,
+  Count
 };
 // Every VkBlendFactor. Src1* are dual-source blending factors (note §5.7 "dual-color blending").
 enum class BlendFactor : uint8_t {
-  Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha, DstAlpha,
-  OneMinusDstAlpha, ConstantColor, OneMinusConstantColor, ConstantAlpha, OneMinusConstantAlpha,
-  SrcAlphaSaturate, Src1Color, OneMinusSrc1Color, Src1Alpha, OneMinusSrc1Alpha, Count
+  Zero,
+  One,
+  SrcColor,
+  OneMinusSrcColor,
+  DstColor,
+  OneMinusDstColor,
+  SrcAlpha,
+  OneMinusSrcAlpha,
+  DstAlpha,
+  OneMinusDstAlpha,
+  ConstantColor,
+  OneMinusConstantColor,
+  ConstantAlpha,
+  OneMinusConstantAlpha,
+  SrcAlphaSaturate,
+  Src1Color,
+  OneMinusSrc1Color,
+  Src1Alpha,
+  OneMinusSrc1Alpha,
+  Count
 };
 // The core VkBlendOps (advanced blend ops are not offered by lavapipe).
 enum class BlendOp : uint8_t { Add, Subtract, ReverseSubtract, Min, Max, Count };
@@ -76,10 +119,10 @@ struct RasterState {
 
 // VkPipelineMultisampleStateCreateInfo
 struct MultisampleState {
-  uint8_t samples = 1;          // .rasterizationSamples (lavapipe: 1 or 4)
-  bool sampleShading = false;   // .sampleShadingEnable (supersampling per sample, §5.6)
-  bool alphaToCoverage = false; // .alphaToCoverageEnable (§5.7)
-  bool alphaToOne = false;      // .alphaToOneEnable
+  uint8_t samples = 1;           // .rasterizationSamples (lavapipe: 1 or 4)
+  bool sampleShading = false;    // .sampleShadingEnable (supersampling per sample, §5.6)
+  bool alphaToCoverage = false;  // .alphaToCoverageEnable (§5.7)
+  bool alphaToOne = false;       // .alphaToOneEnable
   float minSampleShading = 1.0f; // .minSampleShading
   uint32_t sampleMask = ~0u;     // .pSampleMask[0]
   bool operator==(const MultisampleState&) const = default;
@@ -106,8 +149,8 @@ struct DepthStencilState {
   bool stencilTest = false;                 // .stencilTestEnable
   bool depthBoundsTest = false;             // .depthBoundsTestEnable
   uint8_t pad[3] = {};
-  StencilFaceState front; // .front
-  StencilFaceState back;  // .back
+  StencilFaceState front;      // .front
+  StencilFaceState back;       // .back
   float minDepthBounds = 0.0f; // .minDepthBounds
   float maxDepthBounds = 1.0f; // .maxDepthBounds
   bool operator==(const DepthStencilState&) const = default;
@@ -115,30 +158,31 @@ struct DepthStencilState {
 
 // VkPipelineColorBlendAttachmentState. Result = srcFactor*src (op) dstFactor*dst, per channel group.
 struct BlendTargetState {
-  bool enable = false;                         // .blendEnable
-  BlendFactor srcColor = BlendFactor::One;     // .srcColorBlendFactor
-  BlendFactor dstColor = BlendFactor::Zero;    // .dstColorBlendFactor
-  BlendOp colorOp = BlendOp::Add;              // .colorBlendOp
-  BlendFactor srcAlpha = BlendFactor::One;     // .srcAlphaBlendFactor
-  BlendFactor dstAlpha = BlendFactor::Zero;    // .dstAlphaBlendFactor
-  BlendOp alphaOp = BlendOp::Add;              // .alphaBlendOp
-  uint8_t writeMask = ColorWrite::All;         // .colorWriteMask
+  bool enable = false;                      // .blendEnable
+  BlendFactor srcColor = BlendFactor::One;  // .srcColorBlendFactor
+  BlendFactor dstColor = BlendFactor::Zero; // .dstColorBlendFactor
+  BlendOp colorOp = BlendOp::Add;           // .colorBlendOp
+  BlendFactor srcAlpha = BlendFactor::One;  // .srcAlphaBlendFactor
+  BlendFactor dstAlpha = BlendFactor::Zero; // .dstAlphaBlendFactor
+  BlendOp alphaOp = BlendOp::Add;           // .alphaBlendOp
+  uint8_t writeMask = ColorWrite::All;      // .colorWriteMask
   bool operator==(const BlendTargetState&) const = default;
 };
 
 // VkPipelineColorBlendStateCreateInfo
 struct BlendState {
   float constants[4] = {0.0f, 0.0f, 0.0f, 0.0f}; // .blendConstants
-  BlendTargetState targets[kMaxColorTargets];     // .pAttachments[i], first `TargetFormats::colorCount` used
+  BlendTargetState targets[kMaxColorTargets];    // .pAttachments[i], first `TargetFormats::colorCount` used
   bool operator==(const BlendState&) const = default;
 };
 
 // VkPipelineRenderingCreateInfo (dynamic rendering: formats instead of a render pass)
 struct TargetFormats {
-  ColorFormat color[kMaxColorTargets] = {ColorFormat::RGBA8_SRGB, ColorFormat::RGBA8_SRGB, ColorFormat::RGBA8_SRGB,
+  ColorFormat color[kMaxColorTargets] = {ColorFormat::RGBA8_SRGB, ColorFormat::RGBA8_SRGB,
+                                         ColorFormat::RGBA8_SRGB,
                                          ColorFormat::RGBA8_SRGB}; // .pColorAttachmentFormats
   uint8_t colorCount = 1;                                          // .colorAttachmentCount (MRT, §3.6)
-  DepthFormat depth = DepthFormat::None;                           // .depthAttachmentFormat/.stencilAttachmentFormat
+  DepthFormat depth = DepthFormat::None; // .depthAttachmentFormat/.stencilAttachmentFormat
   uint8_t pad[2] = {};
   bool operator==(const TargetFormats&) const = default;
 };
@@ -166,36 +210,39 @@ static_assert(sizeof(PipelineDesc) == 128, "no implicit padding: the struct is h
 
 // FNV-1a over the bytes (there is no implicit padding, see above).
 uint64_t hashBytes(const void* data, size_t size, uint64_t seed = 14695981039346656037ull);
-inline uint64_t hash(const PipelineDesc& d) { return hashBytes(&d, sizeof d); }
+inline uint64_t hash(const PipelineDesc& d) {
+  return hashBytes(&d, sizeof d);
+}
 
 // Common presets, named as the note names them (§5.7).
-BlendTargetState blendOver();           // c_o = a_s c_s + (1 - a_s) c_d  (un-premultiplied "over")
+BlendTargetState blendOver();              // c_o = a_s c_s + (1 - a_s) c_d  (un-premultiplied "over")
 BlendTargetState blendPremultipliedOver(); // c_o = c'_s + (1 - a_s) c_d
-BlendTargetState blendAdditive();       // c_o = a_s c_s + c_d
+BlendTargetState blendAdditive();          // c_o = a_s c_s + c_d
 
 // Names used by effect files, scene files and messages ("less", "src-alpha", ...), one table per enum
 // beside the enum so that every user of the vocabulary agrees. Sizes are checked against Count.
 template <class E>
 struct EnumNames;
-#define RTR_ENUM_NAMES(E, ...)                                                                              \
-  template <>                                                                                               \
-  struct EnumNames<E> {                                                                                     \
-    static constexpr const char* values[] = {__VA_ARGS__};                                                  \
-    static_assert(std::size(values) == size_t(E::Count), #E " name table out of date");                    \
+#define RTR_ENUM_NAMES(E, ...)                                                                               \
+  template <>                                                                                                \
+  struct EnumNames<E> {                                                                                      \
+    static constexpr const char* values[] = {__VA_ARGS__};                                                   \
+    static_assert(std::size(values) == size_t(E::Count), #E " name table out of date");                      \
   };
 RTR_ENUM_NAMES(PrimitiveTopology, "point-list", "line-list", "line-strip", "triangle-list", "triangle-strip",
                "triangle-fan")
 RTR_ENUM_NAMES(PolygonMode, "fill", "line", "point")
 RTR_ENUM_NAMES(CullMode, "none", "front", "back", "front-and-back")
 RTR_ENUM_NAMES(FrontFace, "ccw", "cw")
-RTR_ENUM_NAMES(CompareOp, "never", "less", "equal", "less-or-equal", "greater", "not-equal", "greater-or-equal",
-               "always")
+RTR_ENUM_NAMES(CompareOp, "never", "less", "equal", "less-or-equal", "greater", "not-equal",
+               "greater-or-equal", "always")
 RTR_ENUM_NAMES(StencilOp, "keep", "zero", "replace", "increment-and-clamp", "decrement-and-clamp", "invert",
                "increment-and-wrap", "decrement-and-wrap")
-RTR_ENUM_NAMES(BlendFactor, "zero", "one", "src-color", "one-minus-src-color", "dst-color", "one-minus-dst-color",
-               "src-alpha", "one-minus-src-alpha", "dst-alpha", "one-minus-dst-alpha", "constant-color",
-               "one-minus-constant-color", "constant-alpha", "one-minus-constant-alpha", "src-alpha-saturate",
-               "src1-color", "one-minus-src1-color", "src1-alpha", "one-minus-src1-alpha")
+RTR_ENUM_NAMES(BlendFactor, "zero", "one", "src-color", "one-minus-src-color", "dst-color",
+               "one-minus-dst-color", "src-alpha", "one-minus-src-alpha", "dst-alpha", "one-minus-dst-alpha",
+               "constant-color", "one-minus-constant-color", "constant-alpha", "one-minus-constant-alpha",
+               "src-alpha-saturate", "src1-color", "one-minus-src1-color", "src1-alpha",
+               "one-minus-src1-alpha")
 RTR_ENUM_NAMES(BlendOp, "add", "subtract", "reverse-subtract", "min", "max")
 RTR_ENUM_NAMES(ColorFormat, "srgb", "unorm", "float")
 RTR_ENUM_NAMES(DepthFormat, "none", "d32", "d32s8")

@@ -188,7 +188,8 @@ glm::vec4 decodeColor(gfx::ColorFormat format, const uint8_t* in) {
 Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
   if (desc.width < 1 || desc.width > kMaxTargetSize || desc.height < 1 || desc.height > kMaxTargetSize)
     return makeError("reference framebuffer: size " + std::to_string(desc.width) + "x" +
-                     std::to_string(desc.height) + " is out of range: width and height must be 1.." + std::to_string(kMaxTargetSize));
+                     std::to_string(desc.height) + " is out of range: width and height must be 1.." +
+                     std::to_string(kMaxTargetSize));
   if (desc.samples != 1 && desc.samples != 4)
     return makeError("reference framebuffer: " + std::to_string(desc.samples) +
                      " samples per pixel are not offered (offered: 1 and 4, as on lavapipe)");
@@ -291,8 +292,7 @@ Image Framebuffer::resolve(int target) const {
     // UNORM: mean of the four stored bytes, rounded to nearest, halves to even.
     for (size_t p = 0; p < pixels; ++p) {
       const uint8_t* s = &buf[p * 16];
-      for (int c = 0; c < 4; ++c)
-        im.u8[p * 4 + c] = meanOfFour(s[c], s[4 + c], s[8 + c], s[12 + c]);
+      for (int c = 0; c < 4; ++c) im.u8[p * 4 + c] = meanOfFour(s[c], s[4 + c], s[8 + c], s[12 + c]);
     }
     return im;
   }

@@ -35,10 +35,9 @@
 #include "reference/framebuffer.h"
 #include "reference/merger.h"
 
-#include <glm/vec4.hpp>
-
 #include <array>
 #include <cstdint>
+#include <glm/vec4.hpp>
 #include <memory>
 #include <vector>
 
@@ -50,7 +49,7 @@ inline constexpr int kMaxVaryings = 16; // floats (four vec4 locations)
 enum class Interpolation : uint8_t { Perspective, NoPerspective, Flat };
 
 struct VaryingLayout {
-  uint8_t count = 0;                                // floats used, <= kMaxVaryings
+  uint8_t count = 0;                                 // floats used, <= kMaxVaryings
   std::array<Interpolation, kMaxVaryings> mode = {}; // per float
 };
 
@@ -74,16 +73,17 @@ class GeometryStage {
 public:
   virtual ~GeometryStage() = default;
   // One input triangle in its primitive order; append 0..n output triangles to `out`.
-  virtual void run(const std::array<ClipVertex, 3>& in, std::vector<std::array<ClipVertex, 3>>& out) const = 0;
+  virtual void run(const std::array<ClipVertex, 3>& in,
+                   std::vector<std::array<ClipVertex, 3>>& out) const = 0;
 };
 
 // One 2x2 quad of fragments. Pixel i is at (x + (i & 1), y + (i >> 1)). Pixels without coverage are helper
 // pixels: their inputs are extrapolated from the same plane equations, their outputs are discarded.
 struct FragmentQuad {
   int32_t x = 0, y = 0;
-  uint8_t liveMask = 0;                                       // bit i: pixel i has covered samples
-  bool frontFacing = true;                                    // gl_FrontFacing
-  std::array<glm::vec4, 4> fragCoord = {};                    // gl_FragCoord: centre x, y, z, 1/w
+  uint8_t liveMask = 0;                                         // bit i: pixel i has covered samples
+  bool frontFacing = true;                                      // gl_FrontFacing
+  std::array<glm::vec4, 4> fragCoord = {};                      // gl_FragCoord: centre x, y, z, 1/w
   std::array<std::array<float, kMaxVaryings>, 4> varyings = {}; // at the pixel centres
 };
 
@@ -102,18 +102,22 @@ public:
 
 // Coarse derivatives as the spec allows them for a 2x2 quad (what llvmpipe computes): dFdx is the
 // difference along the quad's top row, dFdy down its left column, the same for all four pixels.
-inline float quadDfdx(const std::array<float, 4>& v) { return v[1] - v[0]; }
-inline float quadDfdy(const std::array<float, 4>& v) { return v[2] - v[0]; }
+inline float quadDfdx(const std::array<float, 4>& v) {
+  return v[1] - v[0];
+}
+inline float quadDfdy(const std::array<float, 4>& v) {
+  return v[2] - v[0];
+}
 
 struct DrawCall {
-  const gfx::PipelineDesc* desc = nullptr;    // state; topology, cull/front, samples, depth/stencil, blend
+  const gfx::PipelineDesc* desc = nullptr; // state; topology, cull/front, samples, depth/stencil, blend
   const VertexStage* vertex = nullptr;
-  const GeometryStage* geometry = nullptr;    // optional; triangle topologies only
+  const GeometryStage* geometry = nullptr; // optional; triangle topologies only
   const FragmentStage* fragment = nullptr;
-  VaryingLayout varyings;                     // of the stage feeding the rasterizer
-  const uint32_t* indices = nullptr;          // null: non-indexed
-  uint32_t count = 0;                         // index count (indexed) or vertex count
-  uint32_t firstVertex = 0;                   // non-indexed: gl_VertexIndex of the first vertex
+  VaryingLayout varyings;            // of the stage feeding the rasterizer
+  const uint32_t* indices = nullptr; // null: non-indexed
+  uint32_t count = 0;                // index count (indexed) or vertex count
+  uint32_t firstVertex = 0;          // non-indexed: gl_VertexIndex of the first vertex
   uint32_t firstInstance = 0;
   uint32_t instanceCount = 1;
 };

@@ -2,12 +2,11 @@
 
 #include "core/projection.h"
 
+#include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
-
-#include <algorithm>
-#include <cmath>
 #include <limits>
 
 namespace rtr::render {
@@ -20,7 +19,8 @@ void sceneBounds(const scene::Scene& scene, glm::vec3& lo, glm::vec3& hi) {
     const auto& mesh = scene.meshes[object.mesh];
     for (const auto& m : object.transforms)
       for (int corner = 0; corner < 8; ++corner) {
-        glm::vec3 p((corner & 1) ? mesh.boundsMax.x : mesh.boundsMin.x, (corner & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
+        glm::vec3 p((corner & 1) ? mesh.boundsMax.x : mesh.boundsMin.x,
+                    (corner & 2) ? mesh.boundsMax.y : mesh.boundsMin.y,
                     (corner & 4) ? mesh.boundsMax.z : mesh.boundsMin.z);
         glm::vec3 w = glm::vec3(m * glm::vec4(p, 1.0f));
         lo = glm::min(lo, w);
@@ -53,8 +53,9 @@ Result<CameraSetup> setupCamera(const scene::Scene& scene, std::optional<int> in
   scene::Camera cam;
   if (index) {
     if (*index < 0 || *index >= int(scene.cameras.size()))
-      return makeError("--camera " + std::to_string(*index) + ": the scene has " + std::to_string(scene.cameras.size()) +
-                       " camera(s)" + (scene.cameras.empty() ? "" : ", 0.." + std::to_string(scene.cameras.size() - 1)));
+      return makeError("--camera " + std::to_string(*index) + ": the scene has " +
+                       std::to_string(scene.cameras.size()) + " camera(s)" +
+                       (scene.cameras.empty() ? "" : ", 0.." + std::to_string(scene.cameras.size() - 1)));
     cam = scene.cameras[*index];
   } else if (!scene.cameras.empty()) {
     cam = scene.cameras.front();

@@ -5,7 +5,6 @@
 #include "scene/scene.h"
 
 #include <glm/mat4x4.hpp>
-
 #include <optional>
 
 namespace rtr::render {

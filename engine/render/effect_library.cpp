@@ -11,7 +11,8 @@ namespace {
 
 Result<std::vector<uint32_t>> builtinStage(const std::filesystem::path& file) {
   auto words = shaders::builtinSpirv(file.filename().string());
-  if (words.empty()) return makeError("built-in shader '" + file.filename().string() + "' is missing from this build");
+  if (words.empty())
+    return makeError("built-in shader '" + file.filename().string() + "' is missing from this build");
   return std::vector<uint32_t>(words.begin(), words.end());
 }
 
@@ -77,7 +78,8 @@ Result<std::unique_ptr<LoadedEffect>> loadFile(const std::string& path) {
 } // namespace
 
 Result<const LoadedEffect*> EffectLibrary::get(const std::string& nameOrPath) {
-  if (auto it = effects_.find(nameOrPath); it != effects_.end()) return static_cast<const LoadedEffect*>(it->second.get());
+  if (auto it = effects_.find(nameOrPath); it != effects_.end())
+    return static_cast<const LoadedEffect*>(it->second.get());
   const bool isFile = nameOrPath.find('/') != std::string::npos || nameOrPath.ends_with(".json");
   auto loaded = isFile ? loadFile(nameOrPath) : loadBuiltin(nameOrPath);
   if (!loaded) return loaded.error();

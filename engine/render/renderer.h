@@ -8,7 +8,6 @@
 #include "scene/scene.h"
 
 #include <glm/vec4.hpp>
-
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,27 +19,27 @@ enum class Backend : uint8_t { Vulkan, Cpu };
 
 struct RendererOptions {
   Backend backend = Backend::Vulkan;
-  std::string device;   // --device: substring of the device name, or an index; empty = default choice
+  std::string device;    // --device: substring of the device name, or an index; empty = default choice
   bool validate = false; // VK_LAYER_KHRONOS_validation + synchronization validation
   bool verbose = false;
-  unsigned threads = 0;  // --threads: CPU backend worker threads; 0 = one per core
+  unsigned threads = 0; // --threads: CPU backend worker threads; 0 = one per core
 };
 
 struct FrameOptions {
   int width = 1280;
   int height = 720;
-  int samples = 1;                                      // 1 or 4 (lavapipe's counts)
+  int samples = 1; // 1 or 4 (lavapipe's counts)
   gfx::ColorFormat format = gfx::ColorFormat::RGBA8_SRGB;
-  std::optional<glm::vec4> clear;                       // linear RGBA; default: scene's, else (0.02,0.02,0.025,1)
-  std::optional<int> camera;                            // index into scene.cameras; none = scene's first or framing
-  bool drawPerObject = false; // bench "draws" variant: never merge objects into instanced draws
+  std::optional<glm::vec4> clear; // linear RGBA; default: scene's, else (0.02,0.02,0.025,1)
+  std::optional<int> camera;      // index into scene.cameras; none = scene's first or framing
+  bool drawPerObject = false;     // bench "draws" variant: never merge objects into instanced draws
 };
 
 struct DeviceInfo {
-  std::string deviceName;  // VkPhysicalDeviceProperties::deviceName
-  std::string driverName;  // VkPhysicalDeviceDriverProperties::driverName
-  std::string driverInfo;  // ::driverInfo (Mesa version)
-  std::string apiVersion;  // "1.3.230"
+  std::string deviceName; // VkPhysicalDeviceProperties::deviceName
+  std::string driverName; // VkPhysicalDeviceDriverProperties::driverName
+  std::string driverInfo; // ::driverInfo (Mesa version)
+  std::string apiVersion; // "1.3.230"
   int maxImageDimension2D = 0;
   std::vector<int> sampleCounts; // colour+depth framebuffer sample counts offered
 };
@@ -60,7 +59,8 @@ public:
   static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
 
   virtual const DeviceInfo& device() const = 0;
-  virtual Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene, const FrameOptions& frame) = 0;
+  virtual Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
+                                                        const FrameOptions& frame) = 0;
   Result<Image> render(const scene::Scene& scene, const FrameOptions& frame);
 
   // Validation messages seen so far (errors and warnings); a non-empty list is a failure.

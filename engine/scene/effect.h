@@ -13,11 +13,11 @@ namespace rtr::scene {
 
 struct Effect {
   std::string name;
-  std::filesystem::path file;      // the effect file (empty for built-ins parsed from embedded text)
-  std::filesystem::path vertex;    // GLSL source paths, resolved relative to the effect file
-  std::filesystem::path geometry;  // optional (empty: no geometry shader)
+  std::filesystem::path file;     // the effect file (empty for built-ins parsed from embedded text)
+  std::filesystem::path vertex;   // GLSL source paths, resolved relative to the effect file
+  std::filesystem::path geometry; // optional (empty: no geometry shader)
   std::filesystem::path fragment;
-  gfx::PipelineDesc state;         // full fixed-function state; targets are filled by the renderer
+  gfx::PipelineDesc state; // full fixed-function state; targets are filled by the renderer
   std::map<std::string, std::vector<float>> params; // parameter name -> default value (1-4 floats)
 };
 

@@ -2,9 +2,8 @@
 
 #include "scene/meshes.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace rtr::scene {
 
@@ -35,7 +34,8 @@ Scene makeSpheresScene(int n) {
   const float half = float(n - 1) / 2.0f;
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix)
-      grid.transforms.push_back(glm::translate(glm::mat4(1.0f), glm::vec3(float(ix) - half, float(iy) - half, 0.0f)));
+      grid.transforms.push_back(
+          glm::translate(glm::mat4(1.0f), glm::vec3(float(ix) - half, float(iy) - half, 0.0f)));
   s.objects.push_back(grid);
   Camera cam;
   cam.name = "bench";

@@ -7,8 +7,8 @@ namespace rtr::vk {
 
 const char* resultName(VkResult r) {
   switch (r) {
-#define RTR_CASE(x)                                                                                           \
-  case x:                                                                                                     \
+#define RTR_CASE(x)                                                                                          \
+  case x:                                                                                                    \
     return #x;
     RTR_CASE(VK_SUCCESS)
     RTR_CASE(VK_NOT_READY)

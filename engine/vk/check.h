@@ -5,9 +5,8 @@
 // which turns the result into an rtr::Error naming the call.
 #include "core/result.h"
 
-#include <vulkan/vulkan.h>
-
 #include <string>
+#include <vulkan/vulkan.h>
 
 namespace rtr::vk {
 
@@ -21,8 +20,8 @@ inline Result<void> vkTry(VkResult r, const char* call) {
 
 } // namespace rtr::vk
 
-#define RTR_VK_CHECK(call)                                                                                    \
-  do {                                                                                                        \
-    VkResult rtr_vk_result_ = (call);                                                                         \
-    if (rtr_vk_result_ < 0) ::rtr::vk::fatalVkError(#call, rtr_vk_result_, __FILE__, __LINE__);               \
+#define RTR_VK_CHECK(call)                                                                                   \
+  do {                                                                                                       \
+    VkResult rtr_vk_result_ = (call);                                                                        \
+    if (rtr_vk_result_ < 0) ::rtr::vk::fatalVkError(#call, rtr_vk_result_, __FILE__, __LINE__);              \
   } while (0)

@@ -13,7 +13,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
                                               VkDebugUtilsMessageTypeFlagsEXT,
                                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   const char* level = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error" : "warning";
-  std::string text = std::string("validation ") + level + ": " + (data && data->pMessage ? data->pMessage : "?");
+  std::string text =
+      std::string("validation ") + level + ": " + (data && data->pMessage ? data->pMessage : "?");
   static_cast<Context*>(user)->recordMessage(std::move(text));
   return VK_FALSE; // never abort the call: the message is reported and the command fails afterwards
 }
@@ -23,7 +24,8 @@ bool hasLayer(const char* name) {
   RTR_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
   std::vector<VkLayerProperties> layers(n);
   RTR_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
-  return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
+  return std::any_of(layers.begin(), layers.end(),
+                     [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
 bool hasInstanceExtension(const char* name, const char* layer = nullptr) {
@@ -31,7 +33,8 @@ bool hasInstanceExtension(const char* name, const char* layer = nullptr) {
   RTR_VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &n, nullptr));
   std::vector<VkExtensionProperties> exts(n);
   RTR_VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &n, exts.data()));
-  return std::any_of(exts.begin(), exts.end(), [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+  return std::any_of(exts.begin(), exts.end(),
+                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
 std::string versionString(uint32_t v) {
@@ -45,7 +48,8 @@ Result<size_t> chooseDevice(const std::vector<VkPhysicalDevice>& devices, const 
   std::vector<VkPhysicalDeviceProperties> props(devices.size());
   for (size_t i = 0; i < devices.size(); ++i) vkGetPhysicalDeviceProperties(devices[i], &props[i]);
   std::string list;
-  for (size_t i = 0; i < props.size(); ++i) list += (i ? ", " : "") + std::to_string(i) + ": " + props[i].deviceName;
+  for (size_t i = 0; i < props.size(); ++i)
+    list += (i ? ", " : "") + std::to_string(i) + ": " + props[i].deviceName;
   if (want.empty()) {
     for (size_t i = 0; i < props.size(); ++i)
       if (props[i].deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return i;
@@ -76,7 +80,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   bool debugUtils = false;
   if (options.validate) {
     if (!hasLayer("VK_LAYER_KHRONOS_validation"))
-      return makeError("--validate: VK_LAYER_KHRONOS_validation is not installed (Debian: vulkan-validationlayers)");
+      return makeError(
+          "--validate: VK_LAYER_KHRONOS_validation is not installed (Debian: vulkan-validationlayers)");
     layers.push_back("VK_LAYER_KHRONOS_validation");
     debugUtils = true;
   } else {
@@ -89,7 +94,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   app.pEngineName = "rtr";
   app.apiVersion = VK_API_VERSION_1_3;
 
-  VkDebugUtilsMessengerCreateInfoEXT messengerInfo = {VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  VkDebugUtilsMessengerCreateInfoEXT messengerInfo = {
+      VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messengerInfo.messageSeverity =
       VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
   messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -113,8 +119,9 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   if (options.validate) ici.pNext = &features;
   VkResult r = vkCreateInstance(&ici, nullptr, &ctx->instance_);
   if (r != VK_SUCCESS)
-    return makeError(std::string("vkCreateInstance failed: ") + resultName(r) +
-                     (r == VK_ERROR_INCOMPATIBLE_DRIVER ? " (no Vulkan 1.3 driver; Debian: mesa-vulkan-drivers)" : ""));
+    return makeError(
+        std::string("vkCreateInstance failed: ") + resultName(r) +
+        (r == VK_ERROR_INCOMPATIBLE_DRIVER ? " (no Vulkan 1.3 driver; Debian: mesa-vulkan-drivers)" : ""));
 
   if (options.validate) {
     auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
@@ -128,7 +135,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   // --- physical device ----------------------------------------------------------------------------
   uint32_t count = 0;
   RTR_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr));
-  if (count == 0) return makeError("no Vulkan device found (Debian: install mesa-vulkan-drivers for lavapipe)");
+  if (count == 0)
+    return makeError("no Vulkan device found (Debian: install mesa-vulkan-drivers for lavapipe)");
   std::vector<VkPhysicalDevice> devices(count);
   RTR_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data()));
   auto chosen = chooseDevice(devices, options.device);
@@ -180,7 +188,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   have2.pNext = &have13;
   vkGetPhysicalDeviceFeatures2(ctx->physical_, &have2);
   if (!have13.dynamicRendering || !have13.synchronization2)
-    return makeError(std::string("device '") + ctx->props_.deviceName + "' lacks dynamicRendering or synchronization2");
+    return makeError(std::string("device '") + ctx->props_.deviceName +
+                     "' lacks dynamicRendering or synchronization2");
   VkPhysicalDeviceVulkan13Features v13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   v13.dynamicRendering = VK_TRUE;
   v13.synchronization2 = VK_TRUE;
@@ -202,7 +211,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   dci.ppEnabledExtensionNames = options.deviceExtensions.data();
   r = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_);
   if (r != VK_SUCCESS)
-    return makeError(std::string("vkCreateDevice failed on '") + ctx->props_.deviceName + "': " + resultName(r));
+    return makeError(std::string("vkCreateDevice failed on '") + ctx->props_.deviceName +
+                     "': " + resultName(r));
   vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
 
   VkCommandPoolCreateInfo pci = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -238,7 +248,8 @@ uint32_t Context::findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags requir
 }
 
 std::vector<int> Context::framebufferSampleCounts() const {
-  VkSampleCountFlags flags = props_.limits.framebufferColorSampleCounts & props_.limits.framebufferDepthSampleCounts;
+  VkSampleCountFlags flags =
+      props_.limits.framebufferColorSampleCounts & props_.limits.framebufferDepthSampleCounts;
   std::vector<int> out;
   for (int s = 1; s <= 64; s *= 2)
     if (flags & VkSampleCountFlags(s)) out.push_back(s);

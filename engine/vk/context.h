@@ -6,17 +6,16 @@
 // Limits: one queue (graphics+transfer), no multi-device, no presentation here (platform/ adds surfaces).
 #include "core/result.h"
 
-#include <vulkan/vulkan.h>
-
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
+#include <vulkan/vulkan.h>
 
 namespace rtr::vk {
 
 struct ContextOptions {
-  std::string device;  // index or name substring; empty = default choice
+  std::string device; // index or name substring; empty = default choice
   bool validate = false;
   std::vector<const char*> instanceExtensions; // e.g. surface extensions for windows
   std::vector<const char*> deviceExtensions;
@@ -47,7 +46,8 @@ public:
 
   // Memory type with all `required` property bits among `typeBits`; falls back to any type in typeBits
   // with `fallback` bits. Returns UINT32_MAX when none fits.
-  uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required, VkMemoryPropertyFlags fallback = 0) const;
+  uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
+                          VkMemoryPropertyFlags fallback = 0) const;
   // Sample counts the device supports for colour and depth framebuffers together (e.g. {1, 4} on lavapipe).
   std::vector<int> framebufferSampleCounts() const;
 

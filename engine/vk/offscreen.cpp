@@ -3,9 +3,8 @@
 #include "vk/check.h"
 #include "vk/pipeline_tables.h"
 
-#include <glm/gtc/packing.hpp>
-
 #include <cstring>
+#include <glm/gtc/packing.hpp>
 
 namespace rtr::vk {
 namespace {
@@ -17,9 +16,9 @@ bool formatSupports(const Context& ctx, VkFormat format, VkImageUsageFlags usage
   return r == VK_SUCCESS && (props.sampleCounts & VkSampleCountFlags(samples));
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess) {
+void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                  VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
   VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   b.srcStageMask = srcStage;
   b.srcAccessMask = srcAccess;
@@ -46,7 +45,8 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
   const uint32_t maxDim = ctx.properties().limits.maxImageDimension2D;
   if (info.width == 0 || info.height == 0 || info.width > maxDim || info.height > maxDim)
     return makeError("image size " + std::to_string(info.width) + "x" + std::to_string(info.height) +
-                     " is out of range: width and height must be 1.." + std::to_string(maxDim) + " on this device");
+                     " is out of range: width and height must be 1.." + std::to_string(maxDim) +
+                     " on this device");
   bool countOffered = false;
   std::string offered;
   for (int s : ctx.framebufferSampleCounts()) {
@@ -54,21 +54,23 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
     offered += (offered.empty() ? "" : ", ") + std::to_string(s);
   }
   if (!countOffered)
-    return makeError(std::to_string(info.samples) + " samples per pixel are not offered by this device (offered: " +
-                     offered + ")");
+    return makeError(std::to_string(info.samples) +
+                     " samples per pixel are not offered by this device (offered: " + offered + ")");
   const VkFormat colorFormat = toVk(kColorFormat, info.color);
   const VkSampleCountFlagBits samples = VkSampleCountFlagBits(info.samples);
   VkImageUsageFlags colorUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
   if (info.samples == 1) colorUsage |= VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   if (!formatSupports(ctx, colorFormat, colorUsage, info.samples))
-    return makeError(std::string("colour format '") + gfx::name(info.color) + "' with " + std::to_string(info.samples) +
+    return makeError(std::string("colour format '") + gfx::name(info.color) + "' with " +
+                     std::to_string(info.samples) +
                      " samples is not supported as a render target on this device");
 
   OffscreenTarget t;
   t.ctx_ = &ctx;
   t.info_ = info;
   const VkExtent2D extent{info.width, info.height};
-  t.color_ = makeImage(ctx, {colorFormat, extent, samples, colorUsage, VK_IMAGE_ASPECT_COLOR_BIT}, "offscreen colour");
+  t.color_ = makeImage(ctx, {colorFormat, extent, samples, colorUsage, VK_IMAGE_ASPECT_COLOR_BIT},
+                       "offscreen colour");
   if (info.samples > 1)
     t.resolve_ = makeImage(ctx,
                            {colorFormat, extent, VK_SAMPLE_COUNT_1_BIT,
@@ -78,15 +80,17 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
   if (info.depth != gfx::DepthFormat::None) {
     const VkFormat depthFormat = toVk(kDepthFormat, info.depth);
     if (!formatSupports(ctx, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, info.samples))
-      return makeError(std::string("depth format '") + gfx::name(info.depth) + "' is not supported on this device");
+      return makeError(std::string("depth format '") + gfx::name(info.depth) +
+                       "' is not supported on this device");
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     if (info.depth == gfx::DepthFormat::D32_SFLOAT_S8_UINT) aspect |= VK_IMAGE_ASPECT_STENCIL_BIT;
-    t.depth_ = makeImage(ctx, {depthFormat, extent, samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, aspect},
-                         "offscreen depth");
+    t.depth_ =
+        makeImage(ctx, {depthFormat, extent, samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, aspect},
+                  "offscreen depth");
   }
   const size_t texel = info.color == gfx::ColorFormat::RGBA16_SFLOAT ? 8 : 4;
-  t.readback_ = makeBuffer(ctx, VkDeviceSize(info.width) * info.height * texel, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
-                           "offscreen readback");
+  t.readback_ = makeBuffer(ctx, VkDeviceSize(info.width) * info.height * texel,
+                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "offscreen readback");
   return t;
 }
 
@@ -95,8 +99,8 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const glm::vec4& clearColor, fl
   // attachment writes and readback copy, so repeated submissions of one command buffer are ordered.
   const VkPipelineStageFlags2 prevColor = kColorStages | VK_PIPELINE_STAGE_2_COPY_BIT;
   imageBarrier(cmd, color_->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kColorStages,
-               VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+               kColorStages, VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   if (resolve_)
     imageBarrier(cmd, resolve_->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -105,7 +109,8 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const glm::vec4& clearColor, fl
     imageBarrier(cmd, depth_->image, depth_->aspect, VK_IMAGE_LAYOUT_UNDEFINED,
                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kDepthStages,
                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 
   VkRenderingAttachmentInfo color = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = color_->view;
@@ -141,7 +146,9 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const glm::vec4& clearColor, fl
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 }
 
-void OffscreenTarget::end(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
+void OffscreenTarget::end(VkCommandBuffer cmd) const {
+  vkCmdEndRendering(cmd);
+}
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   const Image& src = resolve_ ? resolve_.get() : color_.get();

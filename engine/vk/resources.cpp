@@ -8,8 +8,9 @@ namespace rtr::vk {
 namespace {
 
 VkDeviceMemory allocate(const Context& ctx, const VkMemoryRequirements& req, bool hostVisible) {
-  VkMemoryPropertyFlags want = hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                           : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+  VkMemoryPropertyFlags want =
+      hostVisible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                  : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
   uint32_t type = ctx.findMemoryType(req.memoryTypeBits, want, hostVisible ? want : 0);
   if (type == UINT32_MAX) fatalVkError("findMemoryType", VK_ERROR_OUT_OF_DEVICE_MEMORY, __FILE__, __LINE__);
   VkMemoryAllocateInfo ai = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -47,8 +48,8 @@ void destroyBuffer(const Context& ctx, Buffer& b) {
   b = Buffer{};
 }
 
-UniqueBuffer makeDeviceBuffer(const Context& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage,
-                              const std::string& name) {
+UniqueBuffer makeDeviceBuffer(const Context& ctx, const void* data, VkDeviceSize size,
+                              VkBufferUsageFlags usage, const std::string& name) {
   UniqueBuffer staging = makeBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, name + " staging");
   std::memcpy(staging->mapped, data, size_t(size));
   UniqueBuffer dst = makeBuffer(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, name);

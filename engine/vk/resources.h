@@ -54,13 +54,13 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
                     const std::string& name);
 void destroyBuffer(const Context& ctx, Buffer& b);
 using UniqueBuffer = Owned<Buffer, destroyBuffer>;
-inline UniqueBuffer makeBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
-                               const std::string& name) {
+inline UniqueBuffer makeBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                               bool hostVisible, const std::string& name) {
   return UniqueBuffer(ctx, createBuffer(ctx, size, usage, hostVisible, name));
 }
 // Device-local buffer filled through a staging buffer (waits for the copy).
-UniqueBuffer makeDeviceBuffer(const Context& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage,
-                              const std::string& name);
+UniqueBuffer makeDeviceBuffer(const Context& ctx, const void* data, VkDeviceSize size,
+                              VkBufferUsageFlags usage, const std::string& name);
 
 struct Image {
   VkImage image = VK_NULL_HANDLE;
@@ -86,8 +86,8 @@ inline UniqueImage makeImage(const Context& ctx, const ImageInfo& info, const st
 }
 
 // Plain handles with their destroy functions.
-#define RTR_VK_HANDLE_OWNER(Type, Alias)                                                                      \
-  void destroyHandle(const Context& ctx, Type& h);                                                            \
+#define RTR_VK_HANDLE_OWNER(Type, Alias)                                                                     \
+  void destroyHandle(const Context& ctx, Type& h);                                                           \
   using Alias = Owned<Type, static_cast<void (*)(const Context&, Type&)>(destroyHandle)>;
 RTR_VK_HANDLE_OWNER(VkPipeline, UniquePipeline)
 RTR_VK_HANDLE_OWNER(VkPipelineLayout, UniquePipelineLayout)

@@ -1,7 +1,6 @@
 // `rtr diff`: the figures, the pass rule and its exit codes (0 pass, 1 fail, 2 bad input), the heat map.
-#include "run_cli.h"
-
 #include "core/image_io.h"
+#include "run_cli.h"
 #include "support/paths.h"
 
 #include <gtest/gtest.h>
@@ -50,8 +49,10 @@ TEST_F(DiffCli, ThePassRuleDecidesTheExitCode) {
   EXPECT_NE(fail.out.find("FAIL max=0.0117647 (3.0/255)"), std::string::npos) << fail.out;
   EXPECT_NE(fail.out.find("over=1 (0.3906%)"), std::string::npos) << fail.out;
   EXPECT_EQ(runCli({"diff", path("a.png"), path("b.png"), "--fail-percent", "1"}).exitCode, 0);
-  EXPECT_EQ(runCli({"diff", path("a.png"), path("b.png"), "--fail", "3/255", "--fail-percent", "0"}).exitCode, 0);
-  EXPECT_EQ(runCli({"diff", path("a.png"), path("b.png"), "--fail", "0.005", "--fail-percent", "0"}).exitCode, 1);
+  EXPECT_EQ(runCli({"diff", path("a.png"), path("b.png"), "--fail", "3/255", "--fail-percent", "0"}).exitCode,
+            0);
+  EXPECT_EQ(runCli({"diff", path("a.png"), path("b.png"), "--fail", "0.005", "--fail-percent", "0"}).exitCode,
+            1);
 }
 
 TEST_F(DiffCli, HeatMapIsWrittenAndShowsTheDifference) {

@@ -1,12 +1,10 @@
 // `rtr render` as a user runs it: a good scene writes its file quietly; device choice; a missing
 // XDG_RUNTIME_DIR stays quiet; a validation message fails the command (exit 1) and shows the message.
 #include "run_cli.h"
-
 #include "support/paths.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
+#include <gtest/gtest.h>
 
 namespace rtr::test {
 namespace {
@@ -14,8 +12,9 @@ namespace {
 const char* kCube = R"({ "objects": [ { "mesh": { "type": "cube" } } ] })";
 
 std::vector<std::string> renderArgs(const std::filesystem::path& dir, std::vector<std::string> extra = {}) {
-  std::vector<std::string> a = {"render", (dir / "ok.json").string(), "-o", (dir / "ok.png").string(),
-                                "--width", "64", "--height", "48"};
+  std::vector<std::string> a = {
+      "render", (dir / "ok.json").string(), "-o", (dir / "ok.png").string(), "--width", "64", "--height",
+      "48"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
@@ -103,7 +102,8 @@ TEST(RenderCli, CpuBackendWritesTheSameKindOfFile) {
   const auto dir = scratchDir("render-cpu");
   writeText(dir / "ok.json", kCube);
   for (const char* format : {"srgb", "float"}) {
-    const std::string out = (dir / (std::string("cpu-") + format + (format[0] == 'f' ? ".exr" : ".png"))).string();
+    const std::string out =
+        (dir / (std::string("cpu-") + format + (format[0] == 'f' ? ".exr" : ".png"))).string();
     CliRun r = runCli({"render", (dir / "ok.json").string(), "-o", out, "--width", "64", "--height", "48",
                        "--backend", "cpu", "--samples", "4", "--format", format});
     EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -112,10 +112,12 @@ TEST(RenderCli, CpuBackendWritesTheSameKindOfFile) {
   }
 }
 
-// The CPU reference has C++ twins of the built-in shaders only: a scene with its own GLSL is one line, exit 2.
+// The CPU reference has C++ twins of the built-in shaders only: a scene with its own GLSL is one line,
+// exit 2.
 TEST(RenderCli, CpuBackendRefusesAnEffectWithItsOwnShaders) {
   const auto dir = scratchDir("render-cpu-effect");
-  writeCubeWithEffect(dir, "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  writeCubeWithEffect(dir,
+                      "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
   CliRun r = runCli(renderArgs(dir, {"--backend", "cpu"}));
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(r.errLines(), 1) << r.err;

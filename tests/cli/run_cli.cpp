@@ -2,12 +2,11 @@
 
 #include "support/paths.h"
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace rtr::test {
 namespace {

@@ -59,9 +59,7 @@ protected:
       ::setenv("RTR_REPORT_DIR", savedReport_.c_str(), 1);
     for (const char* suffix : {".actual.png", ".diff.png"}) fs::remove(out(name_) += suffix);
   }
-  fs::path golden(const std::string& ext) const {
-    return fakeSource_ / "tests/golden" / (name_ + ext);
-  }
+  fs::path golden(const std::string& ext) const { return fakeSource_ / "tests/golden" / (name_ + ext); }
   static fs::path out(const std::string& name) { return rtr::test::testOutputDir() / name; }
 
   fs::path fakeSource_;

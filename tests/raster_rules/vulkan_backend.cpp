@@ -1,6 +1,7 @@
 // The Vulkan side of the harness (harness.h): lavapipe under the validation layer. Pipelines come from
 // vk::createGraphicsPipeline with a raw vertex input (one interleaved binding: vec4 position at location
-// 0, vec4 colour at location 1, float point size at location 2), since the engine's stream table (gfx::kVertexStreams) has vec3 positions.
+// 0, vec4 colour at location 1, float point size at location 2), since the engine's stream table
+// (gfx::kVertexStreams) has vec3 positions.
 #include "harness.h"
 #include "shader/compiler.h"
 #include "vk/check.h"

@@ -59,7 +59,8 @@ public:
 
 Framebuffer makeFb(uint32_t w, uint32_t h, uint32_t samples, gfx::DepthFormat d = gfx::DepthFormat::None) {
   FramebufferDesc fd;
-  fd.width = w, fd.height = h, fd.samples = samples, fd.color[0] = gfx::ColorFormat::RGBA8_UNORM, fd.depth = d;
+  fd.width = w, fd.height = h, fd.samples = samples, fd.color[0] = gfx::ColorFormat::RGBA8_UNORM,
+  fd.depth = d;
   Result<Framebuffer> fb = Framebuffer::create(fd);
   EXPECT_TRUE(fb.ok());
   fb->clearColor(0, glm::vec4(0.0f));
@@ -144,7 +145,8 @@ TEST(PipelineStages, GeometryStageOrderIsKept) {
     two.copies = 2;
     ASSERT_TRUE(drawOnce(dev, fb, descFor(fb), vs, fs, &two, 1).ok());
     for (uint32_t y = 0; y < 24; ++y)
-      for (uint32_t x = 0; x < 32; ++x) ASSERT_EQ(fb.colorBytes(0, x, y, 0)[1], 255) << threads << ": " << x << "," << y;
+      for (uint32_t x = 0; x < 32; ++x)
+        ASSERT_EQ(fb.colorBytes(0, x, y, 0)[1], 255) << threads << ": " << x << "," << y;
   }
 }
 

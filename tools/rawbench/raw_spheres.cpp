@@ -6,7 +6,6 @@
 #include "spheres_scene.h"
 #include "vk_check.h"
 
-
 namespace rtr::rawbench {
 
 struct RawSpheres::State {

@@ -11,14 +11,14 @@
 #include "rawbench/raw_spheres.h"
 #include "scene/spheres_scene.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace rtr::cli {
 
 CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
-  CLI::App* cmd = app.add_subcommand("bench", "Time a benchmark scene (not a test: report ratios of medians)");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Time a benchmark scene (not a test: report ratios of medians)");
   cmd->add_option("scene", args.scene, "Benchmark scene: spheres")->capture_default_str();
   cmd->add_option("--n", args.n, "Grid size N (N x N spheres): 8, 16 or 32")->capture_default_str();
   cmd->add_option("--variant", args.variant, "instanced (one instanced draw) | draws (one draw per sphere)")
@@ -26,35 +26,43 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
   cmd->add_option("--samples", args.samples, "MSAA samples: 1 or 4")->capture_default_str();
   cmd->add_option("--frames", args.frames, "Timed frames")->capture_default_str();
   cmd->add_option("--warmup", args.warmup, "Untimed frames first")->capture_default_str();
-  cmd->add_flag("--compare-raw", args.compareRaw, "Also time the raw-Vulkan program, alternating, and print the ratio");
-  cmd->add_flag("--compare-backends", args.compareBackends,
-                "Time the Vulkan and the CPU reference backends, alternating, and print the ratio cpu/vulkan");
+  cmd->add_flag("--compare-raw", args.compareRaw,
+                "Also time the raw-Vulkan program, alternating, and print the ratio");
+  cmd->add_flag(
+      "--compare-backends", args.compareBackends,
+      "Time the Vulkan and the CPU reference backends, alternating, and print the ratio cpu/vulkan");
   addDeviceOptions(*cmd, args.device);
   return cmd;
 }
 
 namespace {
 
-nlohmann::json summary(const FrameTimes& t) { return {{"median_ms", t.median()}, {"min_ms", t.min()}}; }
+nlohmann::json summary(const FrameTimes& t) {
+  return {{"median_ms", t.median()}, {"min_ms", t.min()}};
+}
 
 } // namespace
 
 int runBench(const BenchArgs& args) {
-  if (args.scene != "spheres") return badInput("bench", "unknown benchmark scene '" + args.scene + "' (known: spheres)");
+  if (args.scene != "spheres")
+    return badInput("bench", "unknown benchmark scene '" + args.scene + "' (known: spheres)");
   if (args.n != 8 && args.n != 16 && args.n != 32) return badInput("bench", "--n must be 8, 16 or 32");
   if (args.variant != "instanced" && args.variant != "draws")
     return badInput("bench", "--variant must be 'instanced' or 'draws'");
   if (args.samples != 1 && args.samples != 4) return badInput("bench", "--samples must be 1 or 4");
   if (args.frames < 1 || args.warmup < 0) return badInput("bench", "--frames must be >= 1 and --warmup >= 0");
-  if (args.compareRaw && args.compareBackends) return badInput("bench", "--compare-raw and --compare-backends exclude each other");
+  if (args.compareRaw && args.compareBackends)
+    return badInput("bench", "--compare-raw and --compare-backends exclude each other");
   auto options = rendererOptions(args.device);
   if (!options) return badInput("bench", options.error().message);
   if (args.device.threads > 0 && options->backend != render::Backend::Cpu && !args.compareBackends)
     return badInput("bench", "--threads applies to the cpu backend (--backend cpu or --compare-backends)");
   if (args.compareBackends && options->backend != render::Backend::Vulkan)
-    return badInput("bench", "--compare-backends times the CPU backend against --backend vulkan (the default)");
+    return badInput("bench",
+                    "--compare-backends times the CPU backend against --backend vulkan (the default)");
   if (args.compareRaw && options->backend != render::Backend::Vulkan)
-    return badInput("bench", "--compare-raw compares the Vulkan backend with the raw-Vulkan program: drop --backend cpu");
+    return badInput(
+        "bench", "--compare-raw compares the Vulkan backend with the raw-Vulkan program: drop --backend cpu");
 
   auto renderer = render::Renderer::create(*options);
   if (!renderer) return badInput("bench", renderer.error().message);
@@ -95,7 +103,8 @@ int runBench(const BenchArgs& args) {
     if (!raw) return badInput("bench", "raw program: " + error);
   }
 
-  // "engine" is the renderer under --backend; "other" is the raw program or the CPU backend it is compared with.
+  // "engine" is the renderer under --backend; "other" is the raw program or the CPU backend it is compared
+  // with.
   FrameTimes engineTimes, otherTimes;
   std::string error;
   bool ok = true;

@@ -29,12 +29,15 @@ Result<double> parseThreshold(const std::string& s) {
 } // namespace
 
 CLI::App* addDiffCommand(CLI::App& app, DiffArgs& args) {
-  CLI::App* cmd = app.add_subcommand("diff", "Compare two images: max/mean difference, RMSE, PSNR, pixels over a threshold");
+  CLI::App* cmd = app.add_subcommand(
+      "diff", "Compare two images: max/mean difference, RMSE, PSNR, pixels over a threshold");
   cmd->add_option("a", args.a, "First image (e.g. the golden)")->required();
   cmd->add_option("b", args.b, "Second image (e.g. the actual)")->required();
-  cmd->add_option("--fail", args.fail, "Per-channel difference that makes a pixel fail, in [0,1] (0.01) or levels (2/255)")
+  cmd->add_option("--fail", args.fail,
+                  "Per-channel difference that makes a pixel fail, in [0,1] (0.01) or levels (2/255)")
       ->capture_default_str();
-  cmd->add_option("--fail-percent", args.failPercent, "Percentage of failing pixels still allowed")->capture_default_str();
+  cmd->add_option("--fail-percent", args.failPercent, "Percentage of failing pixels still allowed")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args.output, "Write a difference heat map (.png or .exr)");
   return cmd;
 }
@@ -53,7 +56,8 @@ int runDiff(const DiffArgs& args) {
   auto stats = compareImages(*a, *b, *threshold);
   if (!stats) return badInput("diff", stats.error().message);
   if (!args.output.empty())
-    if (auto w = writeImage(args.output, diffHeatmap(*a, *b, *threshold)); !w) return badInput("diff", w.error().message);
+    if (auto w = writeImage(args.output, diffHeatmap(*a, *b, *threshold)); !w)
+      return badInput("diff", w.error().message);
   const bool pass = passes(*stats, args.failPercent / 100.0);
   std::printf("%s %s\n", pass ? "PASS" : "FAIL", formatDiffStats(*stats).c_str());
   return pass ? kExitOk : kExitFailure;

@@ -6,13 +6,13 @@
 #include "render/renderer.h"
 
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 namespace rtr::cli {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  // the command ran but failed (validation messages, a failed comparison)
+inline constexpr int kExitFailure =
+    1; // the command ran but failed (validation messages, a failed comparison)
 inline constexpr int kExitBadInput = 2; // bad file, option, JSON, glTF, shader, or no usable device
 
 struct DeviceArgs {
