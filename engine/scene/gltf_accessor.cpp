@@ -88,6 +88,12 @@ int typeComponents(int type) {
   }
 }
 
+// Floats per element as readFloats returns them: MAT4 is 16 (column-major); its columns are never padded
+// (4 components of 1, 2 or 4 bytes), so it reads like a 16-component vector. MAT2/MAT3: 0 (not read).
+int readComponents(int type) {
+  return type == TINYGLTF_TYPE_MAT4 ? 16 : typeComponents(type);
+}
+
 // Bytes per element; matrix columns of 1- and 2-byte components are padded to 4 bytes (§3.6.2.4).
 // 0 for an unknown type or component type.
 size_t elementSize(int type, int componentType) {
@@ -304,7 +310,7 @@ Result<FloatArray> readFloats(Context& ctx, int index, const std::string& where,
     return ctx.error(self, "count " + num(*count) + " exceeds this importer's limit of " +
                                num(kMaxTotalVertices) + " elements");
   FloatArray out;
-  out.components = typeComponents(a.type);
+  out.components = readComponents(a.type);
   out.count = *count;
   const size_t compSize = size_t(componentSize(a.componentType));
   const size_t elemSize = size_t(out.components) * compSize;

@@ -19,7 +19,7 @@ struct ComponentRule {
 };
 
 struct FloatArray {
-  int components = 0; // per element: 1 (SCALAR) .. 4 (VEC4)
+  int components = 0; // per element: 1 (SCALAR) .. 4 (VEC4), 16 (MAT4, column-major)
   size_t count = 0;
   std::vector<float> values; // count * components, element-major
 };

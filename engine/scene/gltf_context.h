@@ -35,6 +35,10 @@ public:
   Result<void> chargeObjects(size_t count, const std::string& where) {
     return charge(objects_, count, "objects", where);
   }
+  // Animation keys (times and values) and inverse bind matrices, in floats.
+  Result<void> chargeAnimationFloats(size_t count, const std::string& where) {
+    return charge(animation_, count, "animation and skin numbers", where);
+  }
 
 private:
   Result<void> charge(Budget& budget, size_t count, const char* what, const std::string& where) {
@@ -44,6 +48,7 @@ private:
     return {};
   }
   Budget vertices_{kMaxTotalVertices}, indices_{kMaxTotalIndices}, objects_{kMaxObjects};
+  Budget animation_{kMaxAnimationFloats};
 };
 
 // "$.meshes[3]"

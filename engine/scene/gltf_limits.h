@@ -12,6 +12,9 @@ inline constexpr size_t kMaxTotalVertices = size_t(1) << 23; // summed over all 
 inline constexpr size_t kMaxTotalIndices = size_t(1) << 25;  // summed over all meshes (128 MB)
 inline constexpr size_t kMaxObjects = size_t(1) << 20;       // node x primitive pairs
 inline constexpr int kMaxJsonDepth = 64;                     // glTF itself needs < 10 levels
+inline constexpr size_t kMaxMorphTargets = 256;              // per primitive (glTF sets no limit)
+// Floats of animation key times and values, and of inverse bind matrices, summed over the file (256 MB).
+inline constexpr size_t kMaxAnimationFloats = size_t(1) << 26;
 
 // Running total of one kind of allocation, against one limit.
 class Budget {

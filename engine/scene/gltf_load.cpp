@@ -84,6 +84,19 @@ std::string tinygltfMessage(const std::string& text) {
   return out.empty() ? "tinygltf failed without a message" : oneLine(out, 400);
 }
 
+// `text` without its lines equal to `line`.
+std::string withoutLine(const std::string& text, const std::string& line) {
+  std::string out;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    if (text.compare(start, end - start, line) != 0) out.append(text, start, end - start).push_back('\n');
+    start = end + 1;
+  }
+  return out;
+}
+
 // File-system callbacks for tinygltf: only regular files, size-capped, no path expansion.
 bool fileExists(const std::string& path, void*) {
   std::error_code ec;
@@ -143,7 +156,9 @@ Result<LoadedModel> loadModel(const std::filesystem::path& path) {
     return makeError(file + ": " + oneLine(e.what()));
   }
   if (!ok) return makeError(file + ": " + tinygltfMessage(err));
-  // On success tinygltf may still have put notes into `err` (e.g. a malformed optional property).
+  // On success tinygltf may still have put notes into `err` (e.g. a malformed optional property). Its
+  // note that a skin has no inverseBindMatrices is dropped: glTF makes them optional (identity).
+  err = withoutLine(err, "'inverseBindMatrices' property is missing in Skin.");
   for (const std::string* text : {&err, &warn})
     if (!text->empty()) out.warnings.push_back(file + ": " + tinygltfMessage(*text));
   return out;

@@ -2,6 +2,7 @@
 #include "scene/gltf_mesh.h"
 
 #include "scene/gltf_accessor.h"
+#include "scene/gltf_blend.h"
 #include "scene/gltf_normals.h"
 
 #include <glm/common.hpp>
@@ -162,10 +163,15 @@ Result<Mesh> convertPrimitive(Context& ctx, size_t meshIndex, size_t primitiveIn
     mesh.indices = std::move(*indices);
   }
   if (topology->lineLoop) RTR_TRY(closeLineLoop(ctx, mesh, where));
-  if (!*hasNormals && isTriangles(mesh.topology)) RTR_TRY(makeFlatNormals(ctx, mesh, where));
+  RTR_TRY(readSkinAttributes(ctx, prim, where, mesh));
+  RTR_TRY(readMorphTargets(ctx, meshIndex, primitiveIndex, mesh));
+  if (!*hasNormals && isTriangles(mesh.topology)) {
+    const size_t originalCount = mesh.vertices.size();
+    std::vector<uint32_t> copiedFrom;
+    RTR_TRY(makeFlatNormals(ctx, mesh, where, &copiedFrom));
+    extendBlendData(mesh, originalCount, copiedFrom);
+  }
   computeLocalBounds(mesh);
-  if (!prim.targets.empty() && primitiveIndex == 0)
-    ctx.warn("mesh '" + mesh.name + "': morph targets ignored (the base shape is used)");
   return mesh;
 }
 

@@ -1,9 +1,8 @@
-// Node hierarchy -> world transforms (see gltf_nodes.h).
+// glTF node hierarchy -> Scene::nodes (see gltf_nodes.h).
 #include "scene/gltf_nodes.h"
 
 #include <cmath>
 #include <cstdint>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 namespace rtr::scene::gltf {
@@ -26,47 +25,54 @@ Result<void> checkSize(const Context& ctx, const std::vector<double>& values, si
   return {};
 }
 
-Result<glm::mat4> localTransform(const Context& ctx, size_t index) {
+std::vector<float> toFloats(const std::vector<double>& values) {
+  return std::vector<float>(values.begin(), values.end());
+}
+
+Result<Node> localTransform(const Context& ctx, size_t index) {
   const tinygltf::Node& n = ctx.model.nodes[index];
   const std::string where = jsonPath("nodes", index);
+  Node out;
+  out.name = n.name.empty() ? "node" + std::to_string(index) : n.name;
+  RTR_TRY(checkSize(ctx, n.weights, n.weights.size(), where + ".weights")); // finite; the count is checked
+  out.weights = toFloats(n.weights);                                        // against the mesh later
   RTR_TRY(checkSize(ctx, n.matrix, 16, where + ".matrix"));
   if (n.matrix.size() == 16) {
     glm::mat4 m;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) m[c][r] = float(n.matrix[size_t(c * 4 + r)]); // column-major, as GLM
-    return m;
+    out.matrix = m;
+    return out;
   }
   RTR_TRY(checkSize(ctx, n.translation, 3, where + ".translation"));
   RTR_TRY(checkSize(ctx, n.rotation, 4, where + ".rotation"));
   RTR_TRY(checkSize(ctx, n.scale, 3, where + ".scale"));
-  glm::mat4 m(1.0f);
   if (!n.translation.empty())
-    m = glm::translate(m,
-                       glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
+    out.translation = glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2]));
   if (!n.rotation.empty()) {
     // glTF stores (x, y, z, w); glm::quat's constructor takes (w, x, y, z).
     glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
     const double len = glm::length(q);
     if (!(len > 1e-6)) return ctx.error(where + ".rotation", "quaternion has zero length");
-    m = m * glm::mat4_cast(glm::quat(q / len));
+    out.rotation = glm::quat(q / len);
   }
-  if (!n.scale.empty()) m = glm::scale(m, glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
-  return m;
+  if (!n.scale.empty()) out.scale = glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2]));
+  return out;
 }
 
 struct Walk {
   Context& ctx;
   std::vector<Mark> marks;
-  std::vector<PlacedNode> out;
+  NodeTree out;
   struct Frame {
-    int node;
-    glm::mat4 world;
+    int node;    // glTF index
+    int placed;  // index in out.nodes
     size_t next; // next child to visit
   };
   std::vector<Frame> stack;
 
   // `where` names the reference to `node` (a scene root or a children entry).
-  Result<void> enter(int node, const glm::mat4& parentWorld, const std::string& where) {
+  Result<void> enter(int node, int parent, const std::string& where) {
     if (node < 0 || size_t(node) >= ctx.model.nodes.size())
       return ctx.error(where, "node " + std::to_string(node) + " does not exist (the file has " +
                                   std::to_string(ctx.model.nodes.size()) + ")");
@@ -79,13 +85,17 @@ struct Walk {
     auto local = localTransform(ctx, size_t(node));
     RTR_TRY(local);
     marks[size_t(node)] = Mark::OnPath;
-    out.push_back({node, parentWorld * *local});
-    stack.push_back({node, out.back().world, 0});
+    local->parent = parent;
+    const int placed = int(out.nodes.size());
+    out.nodes.push_back(std::move(*local));
+    out.gltfIndex.push_back(node);
+    out.sceneIndex[size_t(node)] = placed;
+    stack.push_back({node, placed, 0});
     return {};
   }
 
   Result<void> tree(int root, const std::string& where) {
-    RTR_TRY(enter(root, glm::mat4(1.0f), where));
+    RTR_TRY(enter(root, -1, where));
     while (!stack.empty()) {
       Frame& top = stack.back();
       const std::vector<int>& children = ctx.model.nodes[size_t(top.node)].children;
@@ -95,10 +105,10 @@ struct Walk {
         continue;
       }
       const size_t k = top.next++;
-      const glm::mat4 world = top.world; // `top` dangles once enter() pushes
+      const int parent = top.placed; // `top` dangles once enter() pushes
       const std::string childWhere =
           jsonPath("nodes", size_t(top.node)) + ".children[" + std::to_string(k) + "]";
-      RTR_TRY(enter(children[k], world, childWhere));
+      RTR_TRY(enter(children[k], parent, childWhere));
     }
     return {};
   }
@@ -129,10 +139,11 @@ Result<std::vector<std::pair<int, std::string>>> sceneRoots(Context& ctx) {
 
 } // namespace
 
-Result<std::vector<PlacedNode>> placeNodes(Context& ctx) {
+Result<NodeTree> buildNodeTree(Context& ctx) {
   auto roots = sceneRoots(ctx);
   RTR_TRY(roots);
   Walk walk{ctx, std::vector<Mark>(ctx.model.nodes.size(), Mark::Unvisited), {}, {}};
+  walk.out.sceneIndex.assign(ctx.model.nodes.size(), -1);
   for (const auto& [root, where] : *roots) RTR_TRY(walk.tree(root, where));
   return std::move(walk.out);
 }

@@ -46,7 +46,8 @@ bool faceNormal(const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2, g
 
 } // namespace
 
-Result<void> makeFlatNormals(Context& ctx, Mesh& mesh, const std::string& where) {
+Result<void> makeFlatNormals(Context& ctx, Mesh& mesh, const std::string& where,
+                             std::vector<uint32_t>* copiedFrom) {
   auto& v = mesh.vertices;
   if (mesh.topology == PrimitiveTopology::TriangleList && mesh.indices.empty()) {
     for (size_t k = 0; k + 3 <= v.size(); k += 3) {
@@ -87,6 +88,7 @@ Result<void> makeFlatNormals(Context& ctx, Mesh& mesh, const std::string& where)
       gfx::Vertex copy = v[original];
       copy.normal = n;
       v.push_back(copy);
+      if (copiedFrom) copiedFrom->push_back(original);
       nextCopy.push_back(nextCopy[original]);
       assigned.push_back(true);
       nextCopy[original] = int64_t(v.size() - 1);

@@ -14,6 +14,9 @@
 namespace rtr::scene::gltf {
 
 // `mesh.topology` must be TriangleList, TriangleStrip or TriangleFan. Charges added vertices/indices.
-Result<void> makeFlatNormals(Context& ctx, Mesh& mesh, const std::string& where);
+// Copies are appended after the original vertices; `copiedFrom`, when given, receives the original of
+// each copy in order (so per-vertex data kept beside Mesh::vertices can follow).
+Result<void> makeFlatNormals(Context& ctx, Mesh& mesh, const std::string& where,
+                             std::vector<uint32_t>* copiedFrom = nullptr);
 
 } // namespace rtr::scene::gltf

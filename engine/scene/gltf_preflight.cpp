@@ -180,6 +180,59 @@ Result<void> checkImageViews(const std::string& file, const json& root) {
   return {};
 }
 
+// tinygltf 2.7 silently drops an animation channel without `sampler` or without `target.node` /
+// `target.path` (and keeps one without `target` with node -1), which would shift the indices of the
+// channels after it; a sampler without `input` or `output` fails the whole load without a JSON path. So
+// these are checked here, each with its path. (A channel without target.node may, per glTF 2.0, animate
+// something an extension defines; rtr supports none, so it is an error rather than silently nothing.)
+Result<void> checkAnimations(const std::string& file, const json& root) {
+  const auto animations = root.find("animations");
+  if (animations == root.end()) return {};
+  if (!animations->is_array()) return contentError(file, "$.animations", "must be an array");
+  auto index = [](const json& o, const char* key) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_number_unsigned();
+  };
+  for (size_t a = 0; a < animations->size(); ++a) {
+    const json& anim = (*animations)[a];
+    const std::string where = "$.animations[" + std::to_string(a) + "]";
+    if (!anim.is_object()) return contentError(file, where, "must be an object");
+    for (const char* list : {"channels", "samplers"}) {
+      const auto it = anim.find(list);
+      if (it == anim.end() || !it->is_array() || it->empty())
+        return contentError(file, where + "." + list, "must be a non-empty array");
+    }
+    const json& channels = anim["channels"];
+    for (size_t c = 0; c < channels.size(); ++c) {
+      const json& ch = channels[c];
+      const std::string at = where + ".channels[" + std::to_string(c) + "]";
+      if (!ch.is_object()) return contentError(file, at, "must be an object");
+      if (!index(ch, "sampler")) return contentError(file, at + ".sampler", "must be a sampler index");
+      const auto target = ch.find("target");
+      if (target == ch.end() || !target->is_object())
+        return contentError(file, at + ".target", "must be an object naming a node and a path");
+      if (!index(*target, "node"))
+        return contentError(file, at + ".target.node",
+                            "must be a node index (channels that animate anything but a node are not "
+                            "supported)");
+      const auto path = target->find("path");
+      if (path == target->end() || !path->is_string())
+        return contentError(file, at + ".target.path", "must be a string");
+    }
+    const json& samplers = anim["samplers"];
+    for (size_t s = 0; s < samplers.size(); ++s) {
+      const std::string at = where + ".samplers[" + std::to_string(s) + "]";
+      if (!samplers[s].is_object()) return contentError(file, at, "must be an object");
+      for (const char* key : {"input", "output"})
+        if (!index(samplers[s], key)) return contentError(file, at + "." + key, "must be an accessor index");
+      const auto interpolation = samplers[s].find("interpolation");
+      if (interpolation != samplers[s].end() && !interpolation->is_string())
+        return contentError(file, at + ".interpolation", "must be a string");
+    }
+  }
+  return {};
+}
+
 } // namespace
 
 std::string joinUriPath(const std::string& baseDir, const std::string& name) {
@@ -234,7 +287,8 @@ Result<void> preflight(const std::string& file, const Container& c, const std::s
     if (!buffers->is_array()) return contentError(file, "$.buffers", "must be an array");
     for (size_t i = 0; i < buffers->size(); ++i) RTR_TRY(checkBuffer(file, c, (*buffers)[i], i, baseDir));
   }
-  return checkImageViews(file, root);
+  RTR_TRY(checkImageViews(file, root));
+  return checkAnimations(file, root);
 }
 
 } // namespace rtr::scene::gltf

@@ -8,7 +8,10 @@
 //    application/gltf-buffer, strict base64 (no whitespace), decoding to exactly byteLength bytes;
 //    an external file must exist, be a regular file and be exactly byteLength bytes long (tinygltf's
 //    rule); a buffer without uri is only allowed as the first buffer of a .glb, whose BIN chunk must hold
-//    byteLength bytes.
+//    byteLength bytes;
+//  - animations: non-empty channels and samplers; every channel has a sampler index and a target with a
+//    node index and a path string; every sampler has input and output accessor indices (tinygltf would
+//    drop such channels silently, shifting the indices of later ones).
 #include "core/result.h"
 
 #include <cstddef>

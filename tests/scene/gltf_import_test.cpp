@@ -448,12 +448,5 @@ TEST(gltfImport, ExternalBufferFile) {
   expectVec3(s.meshes[0].vertices[1].position, {1, 0, 0});
 }
 
-TEST(gltfImport, UnsupportedFeaturesWarn) {
-  json j = triangleModel();
-  j["animations"] = json::parse(R"([{"channels": [], "samplers": []}])");
-  const Scene s = importOk(j);
-  EXPECT_TRUE(hasWarning(s, "1 animation(s) ignored"));
-}
-
 } // namespace
 } // namespace rtr::scene::gltftest

@@ -183,14 +183,16 @@ TEST(gltfSamples, TexturedMaterialFallsBackToItsFactorWithAWarning) {
   for (const Mesh& m : s.meshes) EXPECT_FALSE(m.indices.empty()) << m.name;
 }
 
-TEST(gltfSamples, AnimatedSkinnedAndMorphedModelsLoadStaticallyWithWarnings) {
+// Animations, skins and morph targets are imported now (gltf_animation_test.cpp checks their values), so
+// nothing about them is reported as ignored any more.
+TEST(gltfSamples, AnimatedSkinnedAndMorphedModelsLoadWithoutIgnoredWarnings) {
   for (const char* model : {"AnimatedTriangle", "SimpleSkin", "RiggedSimple", "SimpleMorph"}) {
     SCOPED_TRACE(model);
     if (!std::filesystem::exists(samplePath(model)))
       GTEST_SKIP() << "glTF sample not found: " << samplePath(model);
     const Scene s = importSample(model);
     EXPECT_FALSE(s.objects.empty());
-    EXPECT_FALSE(s.warnings.empty()); // animation / skin / morph targets ignored
+    for (const std::string& w : s.warnings) EXPECT_EQ(w.find("ignored"), std::string::npos) << w;
   }
 }
 

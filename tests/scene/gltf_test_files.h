@@ -130,6 +130,42 @@ inline fs::path writeJson(const json& j, const std::string& name = "t.gltf") {
   return writeText(testDir() / name, j.dump());
 }
 
+// A glTF model grown by a test, starting from the triangle above (accessor 0: indices, 1: positions):
+// accessor() packs values into the binary data with a buffer view and an accessor of their own; write()
+// embeds the data as a data: URI and writes the file.
+struct ModelBuilder {
+  Bin bin = triangleBin();
+  json j = triangleModel(bin);
+
+  static size_t componentsOf(const std::string& type) {
+    return type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
+  }
+
+  // componentType 5126 FLOAT, 5121 UNSIGNED_BYTE, 5123 UNSIGNED_SHORT, ...
+  template <class T>
+  int accessor(std::initializer_list<T> values, int componentType, const std::string& type,
+               bool normalized = false) {
+    const size_t offset = bin.put<T>(values);
+    j["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(T)}});
+    json a = {{"bufferView", j["bufferViews"].size() - 1},
+              {"componentType", componentType},
+              {"count", values.size() / componentsOf(type)},
+              {"type", type}};
+    if (normalized) a["normalized"] = true;
+    j["accessors"].push_back(a);
+    return int(j["accessors"].size() - 1);
+  }
+  int floats(std::initializer_list<float> values, const std::string& type) {
+    return accessor<float>(values, 5126, type);
+  }
+
+  fs::path write(const std::string& name = "t.gltf") {
+    j["buffers"] = json::array({{{"byteLength", bin.bytes.size()}, {"uri", dataUri(bin.bytes)}}});
+    return writeJson(j, name);
+  }
+};
+
 // The error line, after checking it is one line that starts with the file's path.
 inline std::string errorOf(const Result<Scene>& r, const fs::path& file) {
   if (r.ok()) return "(imported without error)";
