@@ -1,12 +1,16 @@
-// rtr render SCENE.json|FILE.gltf|FILE.glb -o OUT.png|.exr: one frame offscreen.
+// rtr render SCENE.json|FILE.gltf|FILE.glb -o OUT.png|.exr: one frame offscreen, at --time T, or an image
+// sequence with --frames START:END:STEP -o out_%04d.png (a progress bar on a terminal).
 // Order matters for the "nothing half-written" rule: every input is checked (options, output path, scene,
 // device) before any pixel is rendered, and the image is written to a temporary file and renamed.
 #include "cmd_render.h"
 
 #include "core/image_io.h"
+#include "frame_sequence.h"
+#include "scene/animation.h"
 #include "scene/load.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace rtr::cli {
@@ -14,11 +18,34 @@ namespace rtr::cli {
 CLI::App* addRenderCommand(CLI::App& app, RenderArgs& args) {
   CLI::App* cmd = app.add_subcommand("render", "Render a scene or glTF file offscreen to an image");
   cmd->add_option("scene", args.input, "Scene JSON (.json) or glTF 2.0 (.gltf, .glb)")->required();
-  cmd->add_option("-o,--output", args.output, "Output image: .png (8-bit) or .exr (float)")->required();
+  cmd->add_option("-o,--output", args.output,
+                  "Output image: .png (8-bit) or .exr (float); with --frames a pattern such as out_%04d.png")
+      ->required();
+  cmd->add_option_function<float>(
+      "--time", [&args](float t) { args.time = t, args.timeGiven = true; },
+      "Seconds into the scene's animations (default 0: the first key of each animation)");
+  cmd->add_option(
+      "--frames", args.frames,
+      "START:END:STEP in seconds: render an image sequence, frame k at START + k*STEP, into the -o pattern");
   addTargetOptions(*cmd, args.target);
   addDeviceOptions(*cmd, args.device);
   return cmd;
 }
+
+namespace {
+
+// Poses the scene at `t`, renders, checks validation and writes `path`. Returns an exit code.
+int renderOne(render::Renderer& renderer, scene::Scene& scene, const render::FrameOptions& frame, float t,
+              const std::string& path) {
+  if (auto posed = scene::poseAt(scene, t); !posed) return badInput("render", posed.error().message);
+  auto image = renderer.render(scene, frame);
+  if (!image) return badInput("render", image.error().message);
+  if (int rc = reportValidation("render", renderer); rc != kExitOk) return rc;
+  if (auto written = writeImage(path, *image); !written) return badInput("render", written.error().message);
+  return kExitOk;
+}
+
+} // namespace
 
 int runRender(const RenderArgs& args) {
   using clock = std::chrono::steady_clock;
@@ -28,8 +55,20 @@ int runRender(const RenderArgs& args) {
   auto options = rendererOptions(args.device);
   if (!options) return badInput("render", options.error().message);
   if (args.device.threads > 0 && options->backend != render::Backend::Cpu)
-    return badInput("render", "--threads applies to --backend cpu (lavapipe sizes its own pool: LP_NUM_THREADS)");
-  if (auto ok = checkWritableImagePath(args.output); !ok) return badInput("render", ok.error().message);
+    return badInput("render",
+                    "--threads applies to --backend cpu (lavapipe sizes its own pool: LP_NUM_THREADS)");
+  if (!std::isfinite(args.time)) return badInput("render", "--time must be a finite number of seconds");
+  std::vector<float> times = {args.time};
+  const bool sequence = !args.frames.empty();
+  if (sequence) {
+    if (args.timeGiven) return badInput("render", "--time and --frames exclude each other");
+    auto range = parseFrameRange(args.frames);
+    if (!range) return badInput("render", range.error().message);
+    times = std::move(*range);
+    if (auto ok = checkFramePattern(args.output); !ok) return badInput("render", ok.error().message);
+  }
+  const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
+  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("render", ok.error().message);
 
   auto scene = scene::loadScene(args.input);
   if (!scene) return badInput("render", scene.error().message);
@@ -40,18 +79,28 @@ int runRender(const RenderArgs& args) {
   if (!renderer) return badInput("render", renderer.error().message);
   if (args.device.verbose) printDevice(**renderer);
 
-  auto image = (*renderer)->render(*scene, *frame);
-  if (!image) return badInput("render", image.error().message);
+  ProgressBar progress(int(times.size()), stdout);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const std::string path = sequence ? framePath(args.output, int(k)) : args.output;
+    if (int rc = renderOne(**renderer, *scene, *frame, times[k], path); rc != kExitOk) {
+      progress.finish();
+      return rc;
+    }
+    if (sequence && progress.active()) {
+      progress.update(int(k) + 1, times[k]);
+      continue;
+    }
+    char when[48] = "";
+    if (sequence || args.timeGiven) std::snprintf(when, sizeof when, ", t = %g s", double(times[k]));
+    std::printf("wrote %s (%dx%d, %s, %d sample%s%s)\n", path.c_str(), frame->width, frame->height,
+                args.target.format.c_str(), frame->samples, frame->samples == 1 ? "" : "s", when);
+  }
+  if (sequence) progress.finish();
   const auto t2 = clock::now();
-  if (int rc = reportValidation("render", **renderer); rc != kExitOk) return rc;
-
-  if (auto written = writeImage(args.output, *image); !written) return badInput("render", written.error().message);
-  const auto t3 = clock::now();
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   if (args.device.verbose)
-    std::printf("timing: load %.1f ms, device+render %.1f ms, write %.1f ms\n", ms(t0, t1), ms(t1, t2), ms(t2, t3));
-  std::printf("wrote %s (%dx%d, %s, %d sample%s)\n", args.output.c_str(), image->width, image->height,
-              args.target.format.c_str(), frame->samples, frame->samples == 1 ? "" : "s");
+    std::printf("timing: load %.1f ms, device+render+write %.1f ms (%zu frame%s)\n", ms(t0, t1), ms(t1, t2),
+                times.size(), times.size() == 1 ? "" : "s");
   return kExitOk;
 }
 
