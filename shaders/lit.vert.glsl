@@ -1,7 +1,8 @@
 #version 450
-// Built-in "lit" vertex shader: model and view transforms (note §2.3.1), and per-vertex shading when the
-// material asks for Gouraud (§2.3.2). The model transform is a per-instance stream, so an instanced draw
-// (§3.4) and a draw per object (firstInstance = object index) read the same records.
+// Built-in "lit" vertex shader: morphing and vertex blending (note §4.4-4.5, by variant), model and view
+// transforms (§2.3.1), and per-vertex shading when the material asks for Gouraud (§2.3.2). The model
+// transform is a per-instance stream, so an instanced draw (§3.4) and a draw per object (firstInstance =
+// object index) read the same records.
 // Outputs only what the chosen shading frequency needs (each varying costs setup work per triangle).
 #extension GL_GOOGLE_include_directive : require
 #include "lib/shading.glsl"
@@ -17,8 +18,11 @@ layout(location = 1) out vec3 vNormal;        // Phong, flat
 layout(location = 2) out vec4 vColor;         // Gouraud: the shaded colour; Phong/flat: the vertex colour
 
 void main() {
-  vec4 world = inModel * vec4(inPosition, 1.0);
-  vec3 n = rtrWorldNormal(inNormal);
+  // Morph targets, then vertex blending (note §4.5, §4.4), then the model transform (unskinned variants);
+  // every step folds away in the variants that do not use it.
+  DeformedVertex v = rtrSkin(rtrMorph(inPosition, inNormal));
+  vec4 world = rtrWorldPosition(v.position);
+  vec3 n = rtrWorldNormal(v.normal);
   gl_Position = frame.viewProj * world;
   gl_PointSize = 1.0; // point-list topologies read it (the pipeline must not depend on the topology)
   if (kShadingFrequency == 1) {

@@ -5,11 +5,10 @@
 // reference's shader twins (reference/lit_shaders.h) read them directly.
 // Per-instance records are gfx::InstanceData (a vertex stream).
 // Change both together; the asserts catch size and offset drift on this side.
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
 
 namespace rtr::gfx {
 
@@ -17,8 +16,8 @@ struct GpuFrame {
   glm::mat4 view;
   glm::mat4 proj;
   glm::mat4 viewProj;
-  glm::vec4 eye;     // xyz position, w = 1 (perspective); or direction toward the viewer, w = 0 (orthographic)
-  glm::vec4 ambient; // rgb
+  glm::vec4 eye; // xyz position, w = 1 (perspective); or direction toward the viewer, w = 0 (orthographic)
+  glm::vec4 ambient;  // rgb
   uint32_t counts[4]; // x: light count
 };
 static_assert(sizeof(GpuFrame) == 240 && offsetof(GpuFrame, eye) == 192 && offsetof(GpuFrame, counts) == 224);
@@ -29,15 +28,32 @@ struct GpuLight {
 };
 static_assert(sizeof(GpuLight) == 32);
 
-// Push constants, one block per draw: the material's per-model constants (note §5.5.1).
+// Push constants, one block per draw: the material's per-model constants (note §5.5.1) and where the draw's
+// vertex blending and morphing data start in the storage buffers below.
 struct GpuMaterial {
   glm::vec4 baseColor; // c_diff, alpha
   glm::vec4 Kd;        // rgb K_d = c_diff/π, w alpha cutoff
   glm::vec4 Ks;        // rgb K_s = (m+8)/(8π) c_spec, w m
   glm::vec4 Ka;        // rgb ambient ⊗ c_diff
   glm::vec4 emissive;  // rgb
+  // x: first vec4 of the draw's joint palette in `skinning` (binding 2); y: first weight in `morphWeights`
+  // (binding 4); z: first vec4 of the mesh's deltas in `morphDeltas` (binding 3); w: the mesh's vertex count.
+  glm::uvec4 draw{0u};
 };
-static_assert(sizeof(GpuMaterial) == 80);
+static_assert(sizeof(GpuMaterial) == 96 && offsetof(GpuMaterial, draw) == 80);
+
+// Set 0: 0 FrameBlock, 1 LightBlock (uniform); 2..4 vertex-stage storage buffers (std430) for vertex
+// blending (note §4.4) and morphing (§4.5):
+// - binding 2 `vec4 skinning[]`: joint palettes. Linear blend skinning: per joint 3 vec4, the rows of the
+//   3x4 affine part of the joint matrix (skinning[x + 3j + r] = row r of joint j); dual-quaternion
+//   skinning: per joint 2 vec4, the real and the dual part (quaternions as x, y, z, w), skinning[x + 2j]
+//   and skinning[x + 2j + 1].
+// - binding 3 `vec4 morphDeltas[]`: per mesh, per target k, per vertex v: Δp then Δn (xyz, w = 0) at
+//   morphDeltas[z + 2 (k·w + v)] and [... + 1].
+// - binding 4 `float morphWeights[]`: per draw, one weight per target at morphWeights[y + k].
+// Each buffer holds at least one element (Vulkan buffers cannot be empty).
+inline constexpr uint32_t kSkinningBinding = 2, kMorphDeltasBinding = 3, kMorphWeightsBinding = 4;
+inline constexpr uint32_t kLbsVec4PerJoint = 3, kDqsVec4PerJoint = 2, kVec4PerMorphDelta = 2;
 
 // The specialization constants of the engine interface, constant_id = field index: static flow control
 // (note §3.2), so each combination is its own pipeline. Plain int32 values.
@@ -51,9 +67,11 @@ struct ShaderVariant {
   int32_t orthographic = 0;     // the camera is orthographic: v is constant
   int32_t normalMatrix = 1;     // some instance has non-uniform scale or shear (else mat3(model) serves)
   int32_t alphaBlend = 0;       // alpha mode "blend": alpha is written (else 1)
+  int32_t skinning = 0;         // vertex blending (note §4.4): 0 none, 1 linear blend, 2 dual quaternion
+  int32_t morphTargets = 0;     // morph targets (§4.5) of the mesh: 0 none, else their count (loop unrolled)
   bool operator==(const ShaderVariant&) const = default;
 };
-inline constexpr int kShaderVariantConstants = 9;
+inline constexpr int kShaderVariantConstants = 11;
 static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
 
 } // namespace rtr::gfx

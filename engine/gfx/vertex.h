@@ -6,13 +6,19 @@
 // assembler (note §3.4) weaves the streams into vertices and performs instancing. A pipeline fetches only
 // the streams its vertex shader declares (vk/spirv_inputs.h), so a shader that ignores colours or texture
 // coordinates costs no fetch for them. Shader side: shaders/lib/vertex_inputs.glsl.
+//
+// Vertex blending (note §4.4) adds two streams, JOINTS_0 and WEIGHTS_0 (scene::Mesh::joints / weights), read
+// only by skinned variants (ShaderVariant::skinning != 0). A shader that declares them is also used for
+// meshes without joints, and Vulkan requires every declared vertex input to have an attribute, so for those
+// draws the pipeline reads the two streams with stride 0 from a small zeroed buffer (vk::meshVertexInput):
+// a constant the unskinned variant never reads, costing no per-vertex fetch.
+#include <cstddef>
+#include <cstdint>
+#include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-
-#include <cstddef>
-#include <cstdint>
 
 namespace rtr::gfx {
 
@@ -33,7 +39,13 @@ struct InstanceData {
 };
 static_assert(sizeof(InstanceData) == 112);
 
-enum class VertexFormat : uint8_t { Float2, Float3, Float4, Count };
+enum class VertexFormat : uint8_t {
+  Float2,
+  Float3,
+  Float4,
+  UShort4, // four unsigned 16-bit integers read as uvec4 (JOINTS_0; glTF's UNSIGNED_BYTE is widened)
+  Count
+};
 
 struct VertexStream {
   uint32_t location;
@@ -45,19 +57,24 @@ struct VertexStream {
 };
 
 inline constexpr uint32_t kInstanceBinding = 4;
-// location -> stream. Bindings 0..3 are the mesh's attribute arrays, binding 4 the instance records.
+inline constexpr uint32_t kJointsBinding = 5, kWeightsBinding = 6; // skinned meshes only
+inline constexpr uint32_t kJointsLocation = 11, kWeightsLocation = 12;
+// location -> stream. Bindings 0..3 are the mesh's attribute arrays, binding 4 the instance records,
+// bindings 5 and 6 the skinning streams (joint indices into the skin's palette, and their weights).
 inline constexpr VertexStream kVertexStreams[] = {
-    {0, 0, VertexFormat::Float3, 0, 12, false},  // position
-    {1, 1, VertexFormat::Float3, 0, 12, false},  // normal
-    {2, 2, VertexFormat::Float4, 0, 16, false},  // colour
-    {3, 3, VertexFormat::Float2, 0, 8, false},   // uv0
-    {4, 4, VertexFormat::Float4, 0, 112, true},  // model, column 0
-    {5, 4, VertexFormat::Float4, 16, 112, true}, // model, column 1
-    {6, 4, VertexFormat::Float4, 32, 112, true}, // model, column 2
-    {7, 4, VertexFormat::Float4, 48, 112, true}, // model, column 3
-    {8, 4, VertexFormat::Float3, 64, 112, true}, // normal matrix, column 0
-    {9, 4, VertexFormat::Float3, 80, 112, true}, // normal matrix, column 1
-    {10, 4, VertexFormat::Float3, 96, 112, true}, // normal matrix, column 2
+    {0, 0, VertexFormat::Float3, 0, 12, false},                              // position
+    {1, 1, VertexFormat::Float3, 0, 12, false},                              // normal
+    {2, 2, VertexFormat::Float4, 0, 16, false},                              // colour
+    {3, 3, VertexFormat::Float2, 0, 8, false},                               // uv0
+    {4, 4, VertexFormat::Float4, 0, 112, true},                              // model, column 0
+    {5, 4, VertexFormat::Float4, 16, 112, true},                             // model, column 1
+    {6, 4, VertexFormat::Float4, 32, 112, true},                             // model, column 2
+    {7, 4, VertexFormat::Float4, 48, 112, true},                             // model, column 3
+    {8, 4, VertexFormat::Float3, 64, 112, true},                             // normal matrix, column 0
+    {9, 4, VertexFormat::Float3, 80, 112, true},                             // normal matrix, column 1
+    {10, 4, VertexFormat::Float3, 96, 112, true},                            // normal matrix, column 2
+    {kJointsLocation, kJointsBinding, VertexFormat::UShort4, 0, 8, false},   // JOINTS_0 (glm::u16vec4)
+    {kWeightsLocation, kWeightsBinding, VertexFormat::Float4, 0, 16, false}, // WEIGHTS_0
 };
 
 } // namespace rtr::gfx

@@ -3,7 +3,9 @@
 // CPU reference pipeline. They read the same interface records the GPU reads (gfx/shader_interface.h), take
 // the same specialization constants (gfx::ShaderVariant) and evaluate the shading equation with the very
 // text of shaders/lib/shading.glsl (gfx/shading.h), so both backends run one set of formulas; only the
-// sum over lights (shadeAllLights in shaders/lib/interface.glsl, three lines) is restated here.
+// sum over lights (shadeAllLights in shaders/lib/interface.glsl, three lines) is restated here. Vertex
+// blending runs shaders/lib/skinning.glsl's text (gfx/skinning.h); fetching the joints' records and the
+// morph sum (rtrMorph, rtrSkin of shaders/lib/vertex_inputs.glsl) are restated, reading the same buffers.
 //
 // Varyings (perspective-correct, as the GLSL declares them): world position (3), normal (3), colour (4).
 // Limits: float32 throughout like the GPU, but the order of operations (and fused multiply-adds) may differ
@@ -20,9 +22,14 @@ namespace rtr::ref {
 // the uniform blocks, the push-constant material, and the specialization constants.
 struct LitBindings {
   std::span<const gfx::Vertex> vertices;
+  std::span<const glm::u16vec4> joints;         // JOINTS_0 (read when variant.skinning != 0)
+  std::span<const glm::vec4> weights;           // WEIGHTS_0
   std::span<const gfx::InstanceData> instances; // indexed by gl_InstanceIndex
   const gfx::GpuFrame* frame = nullptr;
   std::span<const gfx::GpuLight> lights; // variant.lightCount of them
+  // Set 0 bindings 2..4 (layouts in gfx/shader_interface.h), indexed through material.draw.
+  std::span<const glm::vec4> skinning, morphDeltas;
+  std::span<const float> morphWeights;
   gfx::GpuMaterial material{};
   gfx::ShaderVariant variant;
 };

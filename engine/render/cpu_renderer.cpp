@@ -18,7 +18,9 @@
 namespace rtr::render {
 namespace {
 
-bool builtinEffect(const std::string& effect) { return effect == "lit" || effect == "lit-flat"; }
+bool builtinEffect(const std::string& effect) {
+  return effect == "lit" || effect == "lit-flat";
+}
 
 class CpuFrame final : public RecordedFrame {
 public:
@@ -42,9 +44,14 @@ private:
     if (mesh.vertices.empty()) return {};
     ref::LitBindings b;
     b.vertices = mesh.vertices;
+    b.joints = mesh.joints;
+    b.weights = mesh.weights;
     b.instances = plan_.instances;
     b.frame = &plan_.frame;
     b.lights = plan_.lights;
+    b.skinning = plan_.skinning;
+    b.morphDeltas = plan_.morphDeltas;
+    b.morphWeights = plan_.morphWeights;
     b.material = d.material;
     b.variant = d.variant;
     const ref::LitVertexStage vertex(b);
@@ -88,7 +95,8 @@ public:
   const DeviceInfo& device() const override { return info_; }
   std::vector<std::string> validationMessages() const override { return {}; }
 
-  Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene, const FrameOptions& options) override {
+  Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
+                                                const FrameOptions& options) override {
     auto plan = planFrame(scene, options, &CpuRenderer::effectState, this);
     if (!plan) return plan.error();
     ref::FramebufferDesc fd;
@@ -102,7 +110,8 @@ public:
     for (auto& d : plan->draws) d.desc.targets.depth = fd.depth; // one framebuffer, as on Vulkan
     auto fb = ref::Framebuffer::create(fd);
     if (!fb) return fb.error();
-    return std::unique_ptr<RecordedFrame>(std::make_unique<CpuFrame>(device_, scene, std::move(*plan), std::move(*fb)));
+    return std::unique_ptr<RecordedFrame>(
+        std::make_unique<CpuFrame>(device_, scene, std::move(*plan), std::move(*fb)));
   }
 
 private:
@@ -110,9 +119,10 @@ private:
     auto loaded = static_cast<CpuRenderer*>(self)->effects_.get(effect);
     if (!loaded) return loaded.error();
     if (!builtinEffect(effect))
-      return makeError("effect '" + effect +
-                       "' runs its own shaders; the CPU reference has C++ twins only of the built-in effects (lit, "
-                       "lit-flat): use --backend vulkan");
+      return makeError(
+          "effect '" + effect +
+          "' runs its own shaders; the CPU reference has C++ twins only of the built-in effects (lit, "
+          "lit-flat): use --backend vulkan");
     return (*loaded)->effect.state;
   }
 

@@ -1,12 +1,12 @@
 #include "render/frame_plan.h"
 
 #include "gfx/shading.h"
-
-#include <glm/geometric.hpp>
-#include <glm/matrix.hpp>
+#include "render/deformation.h"
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <numeric>
 
 namespace rtr::render {
@@ -72,11 +72,13 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
   auto cam = setupCamera(scene, options.camera, aspect);
   if (!cam) return cam.error();
   plan.camera = *cam;
-  plan.clear = options.clear ? *options.clear : scene.clearColor.value_or(glm::vec4(0.02f, 0.02f, 0.025f, 1.0f));
+  plan.clear =
+      options.clear ? *options.clear : scene.clearColor.value_or(glm::vec4(0.02f, 0.02f, 0.025f, 1.0f));
 
   std::vector<scene::DirectionalLight> lights = scene.lights;
   if (lights.empty()) lights.push_back(defaultLight());
-  for (const auto& l : lights) plan.lights.push_back({glm::vec4(glm::normalize(l.toLight), 0.0f), glm::vec4(l.irradiance, 0.0f)});
+  for (const auto& l : lights)
+    plan.lights.push_back({glm::vec4(glm::normalize(l.toLight), 0.0f), glm::vec4(l.irradiance, 0.0f)});
 
   plan.frame.view = plan.camera.view;
   plan.frame.proj = plan.camera.proj;
@@ -92,11 +94,15 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
   std::vector<Blended> blended;
   const scene::Material fallback;
   std::vector<int> meshColors(scene.meshes.size(), -1); // -1 unknown, else 0/1
+  DeformationPacker deformation(scene);
+  const std::vector<glm::mat4> identity{glm::mat4(1.0f)};
   for (const auto& object : scene.objects) {
     if (object.mesh < 0 || object.mesh >= int(scene.meshes.size()))
-      return makeError("object '" + object.name + "' names mesh " + std::to_string(object.mesh) + ", which does not exist");
-    const scene::Material& m =
-        object.material >= 0 && object.material < int(scene.materials.size()) ? scene.materials[object.material] : fallback;
+      return makeError("object '" + object.name + "' names mesh " + std::to_string(object.mesh) +
+                       ", which does not exist");
+    const scene::Material& m = object.material >= 0 && object.material < int(scene.materials.size())
+                                   ? scene.materials[object.material]
+                                   : fallback;
     PlannedDraw d;
     d.mesh = object.mesh;
     d.effect = effectFor(m);
@@ -110,7 +116,13 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.variant.doubleSided = m.doubleSided;
     d.variant.unlit = m.unlit || m.effect == "unlit";
     d.variant.orthographic = plan.camera.orthographic;
-    d.variant.normalMatrix = !std::all_of(object.transforms.begin(), object.transforms.end(), rotationWithUniformScale);
+    auto deform = deformation.add(object);
+    if (!deform) return deform.error();
+    d.variant.skinning = deform->skinning;
+    d.variant.morphTargets = deform->morphTargets;
+    d.material.draw = deform->draw;
+    const std::vector<glm::mat4>& transforms = deform->skinning ? identity : object.transforms;
+    d.variant.normalMatrix = !std::all_of(transforms.begin(), transforms.end(), rotationWithUniformScale);
     auto state = effectState(user, d.effect);
     if (!state) return state.error();
     d.desc = *state;
@@ -124,22 +136,24 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.desc.targets.colorCount = 1;
     d.desc.targets.color[0] = options.format;
     if (d.desc.targets.depth == gfx::DepthFormat::None)
-      d.desc.targets.depth = d.desc.depthStencil.stencilTest ? gfx::DepthFormat::D32_SFLOAT_S8_UINT : gfx::DepthFormat::D32_SFLOAT;
+      d.desc.targets.depth = d.desc.depthStencil.stencilTest ? gfx::DepthFormat::D32_SFLOAT_S8_UINT
+                                                             : gfx::DepthFormat::D32_SFLOAT;
 
     const auto& mesh = scene.meshes[object.mesh];
     const glm::vec3 localCenter = 0.5f * (mesh.boundsMin + mesh.boundsMax);
     const bool splitInstances = options.drawPerObject || m.alphaMode == scene::AlphaMode::Blend;
     d.firstInstance = uint32_t(plan.instances.size());
-    d.instanceCount = uint32_t(object.transforms.size());
-    for (size_t i = 0; i < object.transforms.size(); ++i) {
-      const glm::mat4& model = object.transforms[i];
+    d.instanceCount = uint32_t(transforms.size());
+    for (size_t i = 0; i < transforms.size(); ++i) {
+      const glm::mat4& model = transforms[i];
       plan.instances.push_back(instanceRecord(model));
       if (!splitInstances) continue;
       PlannedDraw one = d;
       one.firstInstance = uint32_t(plan.instances.size() - 1);
       one.instanceCount = 1;
       if (m.alphaMode == scene::AlphaMode::Blend) {
-        const glm::vec4 viewPos = plan.camera.view * model * glm::vec4(localCenter, 1.0f);
+        const glm::mat4& toWorld = deform->restToWorld ? *deform->restToWorld : model;
+        const glm::vec4 viewPos = plan.camera.view * toWorld * glm::vec4(localCenter, 1.0f);
         blended.push_back({one, viewPos.z}); // view space looks down -Z: smaller z is farther
       } else {
         plan.draws.push_back(one);
@@ -147,8 +161,10 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     }
     if (!splitInstances && d.instanceCount > 0) plan.draws.push_back(d);
   }
-  std::stable_sort(blended.begin(), blended.end(), [](const Blended& a, const Blended& b) { return a.depth < b.depth; });
+  std::stable_sort(blended.begin(), blended.end(),
+                   [](const Blended& a, const Blended& b) { return a.depth < b.depth; });
   for (const auto& b : blended) plan.draws.push_back(b.draw);
+  deformation.finish(plan.skinning, plan.morphDeltas, plan.morphWeights);
   return plan;
 }
 

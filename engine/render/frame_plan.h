@@ -3,7 +3,9 @@
 // normal matrices, material constants), the lights, and an ordered list of draws, each naming its effect,
 // shading frequency and final PipelineDesc. Order follows the note's merger rule (§2.4.4): opaque and
 // masked objects first, then blended ones back to front (sorted per instance by view depth of the
-// instance's bounds centre).
+// instance's bounds centre). Vertex blending and morphing (render/deformation.h) choose each draw's variant
+// and fill the storage buffers both backends bind; a skinned object is drawn once with an identity instance
+// record (its joint matrices are in world space; extra transforms are ignored, glTF 2.0 §3.7.3.3).
 #include "core/result.h"
 #include "gfx/shader_interface.h"
 #include "render/camera_setup.h"
@@ -25,8 +27,8 @@ struct PlannedDraw {
   int mesh = -1;
   std::string effect; // built-in effect name ("lit", "lit-flat") or an effect file path
   ShaderVariant variant;
-  GpuMaterial material{}; // push constants
-  gfx::PipelineDesc desc;   // the effect's state with alpha mode, sidedness, samples and formats applied
+  GpuMaterial material{};     // push constants
+  gfx::PipelineDesc desc;     // the effect's state with alpha mode, sidedness, samples and formats applied
   uint32_t firstInstance = 0; // index of the first instance record
   uint32_t instanceCount = 1;
 };
@@ -38,6 +40,10 @@ struct FramePlan {
   std::vector<gfx::InstanceData> instances;
   std::vector<PlannedDraw> draws;
   glm::vec4 clear{0.0f};
+  // Set 0 bindings 2..4 (gfx/shader_interface.h): joint palettes, morph deltas, morph weights (each
+  // non-empty).
+  std::vector<glm::vec4> skinning, morphDeltas;
+  std::vector<float> morphWeights;
 };
 
 // Effect state lookup: the renderer supplies the base state of an effect by name/path.

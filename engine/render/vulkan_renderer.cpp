@@ -28,10 +28,13 @@ struct PipelineKey {
 };
 
 // A mesh on the GPU: one buffer holding each attribute as its own array (the vertex streams of
-// gfx/vertex.h, bindings 0..3), and the index buffer.
+// gfx/vertex.h, bindings 0..3, and for meshes with joints the skinning streams of bindings 5, 6), and the
+// index buffer.
 struct MeshBuffers {
   vk::UniqueBuffer vertices, indices;
   VkDeviceSize streamOffset[4] = {};
+  VkDeviceSize skinOffset[2] = {}; // joints, weights
+  bool skinStreams = false;
   uint32_t vertexCount = 0, indexCount = 0;
   VkIndexType indexType = VK_INDEX_TYPE_UINT32;
 };
@@ -49,6 +52,8 @@ public:
   vk::OffscreenTarget target_;
   std::vector<MeshBuffers> meshes_;
   vk::UniqueBuffer frameUbo_, lightUbo_, instances_;
+  vk::UniqueBuffer skinning_, morphDeltas_, morphWeights_; // set 0 bindings 2..4
+  vk::UniqueBuffer constantStream_; // bindings 5, 6 of unskinned draws (stride 0, see vk::meshVertexInput)
   vk::UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   vk::UniqueCommandBuffer renderCmd_, readbackCmd_;
@@ -74,7 +79,8 @@ public:
   static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
   const DeviceInfo& device() const override { return info_; }
   std::vector<std::string> validationMessages() const override { return ctx_->messages(); }
-  Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene, const FrameOptions& frame) override;
+  Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
+                                                const FrameOptions& frame) override;
 
 private:
   Result<VkPipeline> pipeline(const PlannedDraw& draw);
@@ -106,13 +112,18 @@ Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& 
   r->info_.sampleCounts = r->ctx_->framebufferSampleCounts();
 
   // One layout for every effect: the engine interface of shaders/lib/interface.glsl.
-  const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkShaderStageFlags stages =
+      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  const VkShaderStageFlags vertex = VK_SHADER_STAGE_VERTEX_BIT;
   VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // FrameBlock
-      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // LightBlock
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},                         // FrameBlock
+      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},                         // LightBlock
+      {gfx::kSkinningBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr},     // joint palettes
+      {gfx::kMorphDeltasBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr},  // morph deltas
+      {gfx::kMorphWeightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph weights
   };
   VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = 2;
+  dci.bindingCount = uint32_t(std::size(bindings));
   dci.pBindings = bindings;
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
   RTR_VK_CHECK(vkCreateDescriptorSetLayout(r->ctx_->device(), &dci, nullptr, &setLayout));
@@ -144,7 +155,11 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
   if (!loaded) return loaded.error();
   const LoadedEffect& e = **loaded;
   vk::GraphicsPipelineInfo info;
-  info.name = draw.effect + " (shading " + std::to_string(draw.variant.shadingFrequency) + ")";
+  info.name =
+      draw.effect + " (shading " + std::to_string(draw.variant.shadingFrequency) +
+      (draw.variant.skinning ? ", skinning " + std::to_string(draw.variant.skinning) : "") +
+      (draw.variant.morphTargets ? ", " + std::to_string(draw.variant.morphTargets) + " morph targets" : "") +
+      ")";
   info.stages.push_back({VK_SHADER_STAGE_VERTEX_BIT, e.vertex, e.effect.vertex.filename().string()});
   if (!e.geometry.empty()) {
     if (!ctx_->features().geometryShader)
@@ -154,8 +169,9 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
   info.stages.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, e.fragment, e.effect.fragment.filename().string()});
   int32_t constants[kShaderVariantConstants];
   std::memcpy(constants, &draw.variant, sizeof constants);
-  for (int id = 0; id < kShaderVariantConstants; ++id) info.specialization.push_back({uint32_t(id), constants[id]});
-  info.vertexInput = vk::meshVertexInput(e.vertex);
+  for (int id = 0; id < kShaderVariantConstants; ++id)
+    info.specialization.push_back({uint32_t(id), constants[id]});
+  info.vertexInput = vk::meshVertexInput(e.vertex, draw.variant.skinning != 0);
   info.desc = draw.desc;
   info.layout = pipelineLayout_.get();
   auto p = vk::createGraphicsPipeline(*ctx_, info);
@@ -174,20 +190,32 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
     b.vertexCount = uint32_t(n);
     b.indexCount = uint32_t(m.indices.size());
     if (n == 0) continue;
-    // Interleaved records -> one array per attribute (positions, normals, colours, uv0), in one buffer.
-    std::vector<uint8_t> soa(n * (12 + 12 + 16 + 8));
+    // Interleaved records -> one array per attribute (positions, normals, colours, uv0, and for skinned
+    // meshes joints and weights), in one buffer. Every stream starts at a multiple of 4 bytes.
+    b.skinStreams = m.joints.size() == n && m.weights.size() == n;
     const VkDeviceSize sizes[4] = {12, 12, 16, 8};
     VkDeviceSize offset = 0;
     for (int s = 0; s < 4; ++s) {
       b.streamOffset[s] = offset;
       offset += sizes[s] * n;
     }
+    if (b.skinStreams) {
+      b.skinOffset[0] = offset;
+      b.skinOffset[1] = offset + 8 * n;
+      offset += 24 * n;
+    }
+    std::vector<uint8_t> soa(offset);
     for (size_t v = 0; v < n; ++v) {
       const gfx::Vertex& x = m.vertices[v];
       std::memcpy(&soa[b.streamOffset[0] + 12 * v], &x.position, 12);
       std::memcpy(&soa[b.streamOffset[1] + 12 * v], &x.normal, 12);
       std::memcpy(&soa[b.streamOffset[2] + 16 * v], &x.color, 16);
       std::memcpy(&soa[b.streamOffset[3] + 8 * v], &x.uv0, 8);
+    }
+    if (b.skinStreams) {
+      static_assert(sizeof(glm::u16vec4) == 8 && sizeof(glm::vec4) == 16);
+      std::memcpy(&soa[b.skinOffset[0]], m.joints.data(), 8 * n);
+      std::memcpy(&soa[b.skinOffset[1]], m.weights.data(), 16 * n);
     }
     b.vertices = vk::makeDeviceBuffer(*ctx_, soa.data(), soa.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                       "mesh '" + m.name + "' vertex streams");
@@ -212,15 +240,25 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
     return b;
   };
   f.frameUbo_ = hostBuffer(&plan.frame, sizeof plan.frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame block");
-  f.lightUbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                           "lights");
+  f.lightUbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight),
+                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "lights");
   f.instances_ = hostBuffer(plan.instances.data(), plan.instances.size() * sizeof(gfx::InstanceData),
                             VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
+  f.skinning_ = hostBuffer(plan.skinning.data(), plan.skinning.size() * sizeof(glm::vec4),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint palettes");
+  f.morphDeltas_ = hostBuffer(plan.morphDeltas.data(), plan.morphDeltas.size() * sizeof(glm::vec4),
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph deltas");
+  f.morphWeights_ = hostBuffer(plan.morphWeights.data(), plan.morphWeights.size() * sizeof(float),
+                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph weights");
+  const uint8_t zeros[16] = {};
+  f.constantStream_ =
+      hostBuffer(zeros, sizeof zeros, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "unskinned joints/weights");
 
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}};
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
   VkDescriptorPoolCreateInfo pci = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pci.maxSets = 1;
-  pci.poolSizeCount = 1;
+  pci.poolSizeCount = 2;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   RTR_VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pci, nullptr, &pool));
@@ -232,20 +270,25 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
   ai.pSetLayouts = &setLayout_.get();
   RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, &f.set_));
 
-  VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE}, {f.lightUbo_->buffer, 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[2];
-  for (uint32_t i = 0; i < 2; ++i) {
+  VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.lightUbo_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.skinning_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.morphDeltas_->buffer, 0, VK_WHOLE_SIZE},
+                                    {f.morphWeights_->buffer, 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[5];
+  for (uint32_t i = 0; i < 5; ++i) {
     writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     writes[i].dstSet = f.set_;
-    writes[i].dstBinding = i;
+    writes[i].dstBinding = i; // 0, 1 uniform; 2..4 storage (gfx/shader_interface.h)
     writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes[i].descriptorType = i < 2 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[i].pBufferInfo = &infos[i];
   }
-  vkUpdateDescriptorSets(ctx_->device(), 2, writes, 0, nullptr);
+  vkUpdateDescriptorSets(ctx_->device(), 5, writes, 0, nullptr);
 }
 
-Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene& scene, const FrameOptions& options) {
+Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene& scene,
+                                                              const FrameOptions& options) {
   auto plan = planFrame(scene, options, &VulkanRenderer::effectState, this);
   if (!plan) return plan.error();
   gfx::DepthFormat depth = gfx::DepthFormat::D32_SFLOAT;
@@ -276,11 +319,15 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   VkCommandBuffer cmd = f->renderCmd_.get();
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
   f->target_.begin(cmd, plan->clear);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0, nullptr);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0,
+                          nullptr);
   const VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, gfx::kInstanceBinding, 1, &f->instances_->buffer, &zero);
+  const VkBuffer constant[2] = {f->constantStream_->buffer, f->constantStream_->buffer};
+  const VkDeviceSize zeros[2] = {0, 0};
+  vkCmdBindVertexBuffers(cmd, gfx::kJointsBinding, 2, constant, zeros);
   VkPipeline bound = VK_NULL_HANDLE;
-  int boundMesh = -1;
+  int boundMesh = -1, boundSkinStreams = -1; // mesh whose joints/weights are bound, -1: the constant stream
   const GpuMaterial* boundMaterial = nullptr;
   const VkShaderStageFlags materialStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
@@ -299,6 +346,13 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
       vkCmdBindVertexBuffers(cmd, 0, 4, buffers, mesh.streamOffset);
       if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, mesh.indexType);
       boundMesh = d.mesh;
+    }
+    const int skinStreams = d.variant.skinning && mesh.skinStreams ? d.mesh : -1;
+    if (skinStreams != boundSkinStreams) {
+      const VkBuffer skin[2] = {mesh.vertices->buffer, mesh.vertices->buffer};
+      vkCmdBindVertexBuffers(cmd, gfx::kJointsBinding, 2, skinStreams >= 0 ? skin : constant,
+                             skinStreams >= 0 ? mesh.skinOffset : zeros);
+      boundSkinStreams = skinStreams;
     }
     if (mesh.indexCount)
       vkCmdDrawIndexed(cmd, mesh.indexCount, d.instanceCount, 0, 0, d.firstInstance);

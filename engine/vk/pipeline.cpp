@@ -30,16 +30,18 @@ bool usesDualSource(gfx::BlendFactor f) {
 
 } // namespace
 
-VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv) {
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh) {
   const std::set<uint32_t> used = spirvInputLocations(vertexSpirv);
   VertexInput in;
   std::set<uint32_t> bindings;
   for (const auto& st : gfx::kVertexStreams) {
     if (!used.count(st.location)) continue;
     in.attributes.push_back({st.location, st.binding, toVk(kVertexFormat, st.format), st.offset});
+    const bool skinStream = st.binding == gfx::kJointsBinding || st.binding == gfx::kWeightsBinding;
+    const uint32_t stride = skinStream && !skinnedMesh ? 0 : st.stride;
     if (bindings.insert(st.binding).second)
       in.bindings.push_back(
-          {st.binding, st.stride, st.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
+          {st.binding, stride, st.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});
   }
   return in;
 }
@@ -57,7 +59,8 @@ std::string unsupportedState(const Context& ctx, const gfx::PipelineDesc& d) {
     return "depth bias clamp needs depthBiasClamp";
   if (d.multisample.sampleShading && !f.sampleRateShading) return "sample shading needs sampleRateShading";
   if (d.multisample.alphaToOne && !f.alphaToOne) return "alpha-to-one needs alphaToOne";
-  if (d.multisample.sampleShading && !(d.multisample.minSampleShading >= 0.0f && d.multisample.minSampleShading <= 1.0f))
+  if (d.multisample.sampleShading &&
+      !(d.multisample.minSampleShading >= 0.0f && d.multisample.minSampleShading <= 1.0f))
     return "min sample shading must be in [0, 1]";
   if (d.depthStencil.depthBoundsTest && !f.depthBounds) return "depth bounds test needs depthBounds";
   bool sampleOk = false;
@@ -89,8 +92,8 @@ Result<UniquePipeline> createGraphicsPipeline(const Context& ctx, const Graphics
     specEntries.push_back({s.id, uint32_t(specData.size() * sizeof(int32_t)), sizeof(int32_t)});
     specData.push_back(s.value);
   }
-  VkSpecializationInfo spec = {uint32_t(specEntries.size()), specEntries.data(), specData.size() * sizeof(int32_t),
-                               specData.data()};
+  VkSpecializationInfo spec = {uint32_t(specEntries.size()), specEntries.data(),
+                               specData.size() * sizeof(int32_t), specData.data()};
   for (const auto& s : info.stages) {
     VkShaderModuleCreateInfo mci = {VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     mci.codeSize = s.spirv.size_bytes();

@@ -30,8 +30,11 @@ struct VertexInput {
   std::vector<VkVertexInputAttributeDescription> attributes;
 };
 // The engine's vertex streams (gfx::kVertexStreams) restricted to the locations the vertex shader declares;
-// each binding appears once, and only if one of its locations is used.
-VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv);
+// each binding appears once, and only if one of its locations is used. Without `skinnedMesh` the joint
+// and weight streams (bindings 5, 6) get stride 0: every vertex reads element 0 of whatever is bound there
+// (the renderer binds a small zeroed buffer), so an unskinned draw of a shader declaring them fetches
+// nothing per vertex and still provides every declared input, as Vulkan requires.
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh = false);
 
 struct GraphicsPipelineInfo {
   std::vector<ShaderStage> stages;

@@ -17,6 +17,11 @@ layout(push_constant, std430) uniform MaterialBlock {
   vec4 Ks;        // rgb: K_s = (m+8)/(8π) c_spec; w: shininess m
   vec4 Ka;        // rgb: ambient ⊗ c_diff (per model and frame)
   vec4 emissive;  // rgb: emitted radiance
+  // Vertex blending and morphing (the storage buffers of set 0 bindings 2..4, declared in
+  // lib/vertex_inputs.glsl): x first vec4 of the draw's joint palette in `skinning` (a vec4 index, so one
+  // offset serves both palette layouts), y first weight in `morphWeights`, z first vec4 of the mesh's
+  // deltas in `morphDeltas`, w the mesh's vertex count. 96 bytes in all (Vulkan guarantees 128).
+  uvec4 draw;
 } material;
 
 layout(set = 0, binding = 0, std140) uniform FrameBlock {
@@ -52,6 +57,11 @@ layout(constant_id = 7) const bool kNormalMatrix = true;
 // Alpha mode "blend": the pixel's alpha is its opacity for the merger's "over" (§5.7). Opaque and masked
 // surfaces store alpha 1 (glTF 2.0 §3.9.4), so their alpha never leaks into the image.
 layout(constant_id = 8) const bool kAlphaBlend = false;
+// Vertex blending (note §4.4): 0 none, 1 linear blend skinning, 2 dual-quaternion skinning. Skinned
+// vertices go to world space through the joint matrices; the per-instance model transform is not applied.
+layout(constant_id = 9) const int kSkinning = 0;
+// Morph targets (§4.5): 0 none, else the mesh's target count, so the sum over targets is unrolled.
+layout(constant_id = 10) const int kMorphTargets = 0;
 
 // The directional lights (note §5.2), a uniform block sized by the light count: uniform loads are the
 // cheapest memory reads a pixel shader has (on lavapipe a storage buffer here costs ~10 % of the frame).

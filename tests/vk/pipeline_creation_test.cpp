@@ -52,17 +52,21 @@ protected:
     // The engine interface (shaders/lib/interface.glsl), built as engine/render/vulkan_renderer.cpp does.
     const VkShaderStageFlags stages =
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkShaderStageFlags vertex = VK_SHADER_STAGE_VERTEX_BIT;
     const VkDescriptorSetLayoutBinding bindings[] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // FrameBlock
         {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // LightBlock
+        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // joint palettes
+        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph deltas
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph weights
     };
     VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dci.bindingCount = 2;
+    dci.bindingCount = uint32_t(std::size(bindings));
     dci.pBindings = bindings;
     VkDescriptorSetLayout set = VK_NULL_HANDLE;
     RTR_VK_CHECK(vkCreateDescriptorSetLayout(ctx().device(), &dci, nullptr, &set));
     setLayout_ = UniqueDescriptorSetLayout(ctx(), set);
-    const VkPushConstantRange material = {stages, 0, 80}; // MaterialBlock: 5 x vec4
+    const VkPushConstantRange material = {stages, 0, 96}; // MaterialBlock: 5 x vec4, uvec4 draw
     VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pci.setLayoutCount = 1;
     pci.pSetLayouts = &setLayout_.get();
