@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <map>
 #include <string>
+#include <tuple>
+#include <vector>
 
 // Conventions shared by every generator: the angle theta around +Y starts at +X and turns toward -Z,
 // so (cos theta, ., -sin theta) is counter-clockwise seen from above (+Y); seams and poles are duplicated
@@ -186,24 +189,32 @@ void addCap(Mesh& m, float radius, float y, int slices, bool up) {
 
 } // namespace
 
-Mesh makeCylinder(float radius, float height, int slices, bool caps) {
+Mesh makeCylinder(float radius, float height, int slices, bool caps, int stacks) {
   radius = positiveOr(radius, 0.5f);
   height = positiveOr(height, 1.0f);
-  const int S = std::max(slices, 3);
+  const int S = std::max(slices, 3), R = std::max(stacks, 1);
   Mesh m;
-  m.name = fmt("cylinder(r=%g,h=%g,%g,%g)", radius, height, S, caps ? 1 : 0);
+  m.name = R == 1 ? fmt("cylinder(r=%g,h=%g,%g,%g)", radius, height, S, caps ? 1 : 0)
+                  : fmt("cylinder(r=%g,h=%g,%g,%g", radius, height, S, caps ? 1 : 0) + fmt(",%g)", R);
   const float y0 = -0.5f * height, y1 = 0.5f * height;
+  // Vertex (slice j, ring i) = j * (R + 1) + i, ring 0 at the bottom: with one stack this is the layout
+  // of the original two-ring cylinder (2j bottom, 2j + 1 top), so existing scenes draw the same triangles.
   for (int j = 0; j <= S; ++j) {
     const float theta = 2.0f * kPi * float(j) / float(S);
     const glm::vec3 n(std::cos(theta), 0.0f, -std::sin(theta));
     const float u = float(j) / float(S);
-    m.vertices.push_back(vertex(radius * n + glm::vec3(0, y0, 0), n, {u, 1.0f})); // 2j: bottom
-    m.vertices.push_back(vertex(radius * n + glm::vec3(0, y1, 0), n, {u, 0.0f})); // 2j+1: top
+    for (int i = 0; i <= R; ++i) {
+      const float t = float(i) / float(R);
+      const float y = i == R ? y1 : y0 + t * height;
+      m.vertices.push_back(vertex(radius * n + glm::vec3(0, y, 0), n, {u, 1.0f - t}));
+    }
   }
-  for (int j = 0; j < S; ++j) {
-    const uint32_t b0 = u32(2 * j), t0 = b0 + 1, b1 = b0 + 2, t1 = b0 + 3;
-    m.indices.insert(m.indices.end(), {b0, b1, t1, b0, t1, t0});
-  }
+  auto v = [R](int j, int i) { return u32(j * (R + 1) + i); };
+  for (int j = 0; j < S; ++j)
+    for (int i = 0; i < R; ++i) {
+      const uint32_t b0 = v(j, i), t0 = v(j, i + 1), b1 = v(j + 1, i), t1 = v(j + 1, i + 1);
+      m.indices.insert(m.indices.end(), {b0, b1, t1, b0, t1, t0});
+    }
   if (caps) {
     addCap(m, radius, y1, S, true);
     addCap(m, radius, y0, S, false);
@@ -239,6 +250,87 @@ Mesh makeCone(float radius, float height, int slices, bool cap) {
   if (cap) addCap(m, radius, y0, S, false);
   computeBounds(m);
   return m;
+}
+
+void addAxisBones(Mesh& mesh, int bones) {
+  const int N = std::max(bones, 1);
+  const float y0 = mesh.boundsMin.y, length = (mesh.boundsMax.y - mesh.boundsMin.y) / float(N);
+  mesh.joints.assign(mesh.vertices.size(), glm::u16vec4(0));
+  mesh.weights.assign(mesh.vertices.size(), glm::vec4(1.0f, 0.0f, 0.0f, 0.0f));
+  if (!(length > 0.0f)) return;
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    // Position in bone lengths above the first bone's centre: bone k's centre is at s = k.
+    const float s = (mesh.vertices[i].position.y - y0) / length - 0.5f;
+    if (s <= 0.0f || N == 1) continue; // bone 0 alone
+    if (s >= float(N - 1)) {
+      mesh.joints[i] = glm::u16vec4(uint16_t(N - 1), 0, 0, 0);
+      continue;
+    }
+    const int k = std::min(int(std::floor(s)), N - 2);
+    const float w = s - float(k);
+    mesh.joints[i] = glm::u16vec4(uint16_t(k), uint16_t(k + 1), 0, 0);
+    mesh.weights[i] = glm::vec4(1.0f - w, w, 0.0f, 0.0f);
+  }
+}
+
+namespace {
+
+// Vertex normals of `mesh`'s triangles at `positions`: the area-weighted mean of the faces around each
+// point, with vertices at the same point (seams, poles) welded so the surface shades without a crease.
+std::vector<glm::vec3> weldedNormals(const Mesh& mesh, const std::vector<glm::vec3>& positions) {
+  std::map<std::tuple<long long, long long, long long>, size_t> cellOf;
+  std::vector<size_t> group(positions.size());
+  auto q = [](float v) { return std::llround(double(v) * 1e5); }; // 10 µm cells for unit-sized meshes
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const glm::vec3& p = mesh.vertices[i].position;
+    group[i] = cellOf.emplace(std::make_tuple(q(p.x), q(p.y), q(p.z)), cellOf.size()).first->second;
+  }
+  std::vector<glm::vec3> sum(cellOf.size(), glm::vec3(0.0f));
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+    const glm::vec3 n = glm::cross(positions[b] - positions[a], positions[c] - positions[a]); // 2 x area
+    for (uint32_t v : {a, b, c}) sum[group[v]] += n;
+  }
+  std::vector<glm::vec3> out(positions.size());
+  for (size_t i = 0; i < positions.size(); ++i) {
+    const glm::vec3 n = sum[group[i]];
+    out[i] = glm::length(n) > 0.0f ? glm::normalize(n) : mesh.vertices[i].normal;
+  }
+  return out;
+}
+
+} // namespace
+
+void addProjectedMorphTarget(Mesh& mesh, MorphShape shape, float size) {
+  MorphTarget target;
+  target.position.resize(mesh.vertices.size());
+  target.normal.resize(mesh.vertices.size());
+  std::vector<glm::vec3> moved(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const glm::vec3 p = mesh.vertices[i].position;
+    if (shape == MorphShape::Sphere) {
+      const float len = glm::length(p);
+      moved[i] = len > 0.0f ? p * (size / len) : p;
+    } else {
+      const glm::vec3 a = glm::abs(p);
+      const float m = std::max({a.x, a.y, a.z}); // the face the ray through p leaves the cube by
+      moved[i] = m > 0.0f ? p * (0.5f * size / m) : p;
+    }
+  }
+  // A sphere's normal is known exactly; the cube's comes from the moved triangles, because a mesh whose
+  // triangles cut across the cube's edges (a UV sphere's do) shades with bands if its vertices take the
+  // faces' normals: the triangles astride an edge would interpolate two unrelated normals.
+  const std::vector<glm::vec3> normals =
+      shape == MorphShape::Cube ? weldedNormals(mesh, moved) : std::vector<glm::vec3>();
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const gfx::Vertex& v = mesh.vertices[i];
+    const float len = glm::length(moved[i]);
+    const glm::vec3 n = shape == MorphShape::Cube ? normals[i] : (len > 0.0f ? moved[i] / len : v.normal);
+    target.position[i] = moved[i] - v.position;
+    target.normal[i] = n - v.normal;
+  }
+  mesh.morphTargets.push_back(std::move(target));
+  mesh.defaultWeights.push_back(0.0f);
 }
 
 } // namespace rtr::scene

@@ -1,5 +1,7 @@
 // rtr's scene JSON (docs/scene-format.md): the top level, materials; cameras and lights are in
-// scene_json_view.cpp, objects and meshes in scene_json_objects.cpp, transforms in transform_json.cpp.
+// scene_json_view.cpp, objects and meshes in scene_json_objects.cpp, transforms in transform_json.cpp,
+// parents and nodes in scene_json_hierarchy.cpp, key frames in scene_json_animation.cpp, skins in
+// scene_json_skin.cpp.
 #include "scene/effect.h"
 #include "scene/load.h"
 #include "scene/scene_json_parts.h"
@@ -65,7 +67,8 @@ void applyEffectDefaults(const Effect& e, Material& m) {
     const auto& v = it->second;
     for (size_t i = 0; i < n && i < v.size(); ++i) dst[i] = v[i];
     if (v.size() == 1)
-      for (size_t i = 1; i < n && name != std::string_view("base_color"); ++i) dst[i] = v[0]; // a scalar colour
+      for (size_t i = 1; i < n && name != std::string_view("base_color"); ++i)
+        dst[i] = v[0]; // a scalar colour
   };
   take("base_color", &m.baseColor[0], 4);
   take("specular", &m.specular[0], 3);
@@ -143,7 +146,7 @@ bool readScene(const Value& root, detail::SceneBuild& build) {
   if (!objects->isArray()) return objects->expected("an array of objects");
   for (size_t i = 0; i < objects->size(); ++i)
     if (!detail::readObject(objects->at(i), build, i)) return false;
-  return true;
+  return detail::buildHierarchy(build);
 }
 
 } // namespace
@@ -154,7 +157,7 @@ Result<Scene> parseSceneJson(const std::string& jsonText, const std::filesystem:
   json::Document doc(file);
   Scene scene;
   scene.source = file;
-  detail::SceneBuild build{scene, absoluteNormal(file).parent_path(), {}, {}, {}};
+  detail::SceneBuild build{scene, absoluteNormal(file).parent_path()};
   if (!readScene(Value(doc, *parsed, "$"), build)) return doc.error();
   return scene;
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <system_error>
 
 namespace rtr::scene::detail {
@@ -15,7 +16,9 @@ using json::Value;
 
 namespace {
 
-constexpr int kMaxSegments = 1024; // bounds memory: a 1024 x 1024 sphere is about 50 MB of vertices
+constexpr int kMaxSegments = 1024;   // bounds memory: a 1024 x 1024 sphere is about 50 MB of vertices
+constexpr int kMaxInstances = 65536; // one instanced draw; a transform (64 bytes) each
+constexpr int kMaxBones = 64;        // a chain, one joint matrix each; the renderers' palettes stay small
 
 std::string keyOf(const char* format, double a, double b = 0, double c = 0, double d = 0) {
   char buf[160];
@@ -23,13 +26,113 @@ std::string keyOf(const char* format, double a, double b = 0, double c = 0, doub
   return buf;
 }
 
-int addShared(SceneBuild& build, const std::string& key, Mesh (*make)(const float*, const int*),
-              const float* f, const int* n) {
-  if (auto it = build.proceduralMeshes.find(key); it != build.proceduralMeshes.end()) return it->second;
-  const int index = int(build.scene.meshes.size());
-  build.scene.meshes.push_back(make(f, n));
-  build.proceduralMeshes[key] = index;
-  return index;
+// A procedural mesh as read: its sharing key and how to build it. Bones and morph targets are added by the
+// caller (they are part of the key too).
+struct MeshRecipe {
+  std::string key;
+  std::function<Mesh()> make;
+  int bones = 0; // cylinder "bones"
+};
+
+// "morph": one target shape {"type": "sphere"|"cube", "radius"|"size"} or an array of them.
+bool readMorphTargets(const Value& v, std::vector<std::pair<MorphShape, float>>& out) {
+  auto one = [&](const Value& t) {
+    static const char* const kShapes[] = {"sphere", "cube"};
+    if (!t.isObject()) return t.expected("an object {\"type\": \"sphere\" or \"cube\", ...}");
+    auto typeIt = t.json().find("type");
+    if (typeIt == t.json().end()) return t.fail("missing required key 'type'");
+    size_t type = 0;
+    if (!Value(t.doc(), *typeIt, json::memberPath(t.path(), "type")).readName(kShapes, 2, type)) return false;
+    float size = type == 0 ? 0.5f : 1.0f;
+    auto o = type == 0 ? ObjectReader::open(t, {"type", "radius"}) : ObjectReader::open(t, {"type", "size"});
+    if (!o || !o->opt(type == 0 ? "radius" : "size", size, json::positive())) return false;
+    out.emplace_back(type == 0 ? MorphShape::Sphere : MorphShape::Cube, size);
+    return true;
+  };
+  if (!v.isArray()) return one(v);
+  if (v.size() == 0) return v.fail("must list at least one target shape");
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!one(v.at(i))) return false;
+  return true;
+}
+
+bool readRecipe(const Value& v, size_t type, MeshRecipe& r) {
+  const json::Range segments = json::closed(3, kMaxSegments);
+  switch (type) {
+  case 0: { // cube
+    auto o = ObjectReader::open(v, {"type", "size", "morph"});
+    float size = 1.0f;
+    if (!o || !o->opt("size", size, json::positive())) return false;
+    r = {keyOf("cube %.9g", size), [=] { return makeCube(size); }};
+    return true;
+  }
+  case 1: { // sphere
+    auto o = ObjectReader::open(v, {"type", "radius", "slices", "stacks", "morph"});
+    float radius = 0.5f;
+    int slices = 32, stacks = 16;
+    if (!o || !o->opt("radius", radius, json::positive()) || !o->opt("slices", slices, segments) ||
+        !o->opt("stacks", stacks, json::closed(2, kMaxSegments)))
+      return false;
+    r = {keyOf("sphere %.9g %g %g", radius, slices, stacks),
+         [=] { return makeUvSphere(radius, slices, stacks); }};
+    return true;
+  }
+  case 2: { // plane
+    auto o = ObjectReader::open(v, {"type", "size", "divisions", "morph"});
+    float size[2] = {1.0f, 1.0f};
+    int divisions = 1;
+    if (!o || !o->optFloatsOrScalar("size", size, 2, json::positive()) ||
+        !o->opt("divisions", divisions, json::closed(1, kMaxSegments)))
+      return false;
+    const float sx = size[0], sz = size[1];
+    r = {keyOf("plane %.9g %.9g %g", sx, sz, divisions), [=] { return makePlane(sx, sz, divisions); }};
+    return true;
+  }
+  case 3: { // torus
+    auto o = ObjectReader::open(
+        v, {"type", "major_radius", "minor_radius", "major_segments", "minor_segments", "morph"});
+    float major = 0.5f, minor = 0.2f;
+    int majorSegments = 48, minorSegments = 24;
+    if (!o || !o->opt("major_radius", major, json::positive()) ||
+        !o->opt("minor_radius", minor, json::positive()) ||
+        !o->opt("major_segments", majorSegments, segments) ||
+        !o->opt("minor_segments", minorSegments, segments))
+      return false;
+    // A tube wider than the ring self-intersects and turns part of its surface inside out.
+    if (!(minor < major)) return o->fail("minor_radius must be < major_radius");
+    r = {keyOf("torus %.9g %.9g %g %g", major, minor, majorSegments, minorSegments),
+         [=] { return makeTorus(major, minor, majorSegments, minorSegments); }};
+    return true;
+  }
+  case 4: { // cylinder
+    auto o =
+        ObjectReader::open(v, {"type", "radius", "height", "slices", "caps", "stacks", "bones", "morph"});
+    float radius = 0.5f, height = 1.0f;
+    int slices = 32, stacks = 1, bones = 0;
+    bool caps = true;
+    if (!o || !o->opt("radius", radius, json::positive()) || !o->opt("height", height, json::positive()) ||
+        !o->opt("slices", slices, segments) || !o->opt("caps", caps) ||
+        !o->opt("bones", bones, json::closed(2, kMaxBones)))
+      return false;
+    if (bones > 0) stacks = std::min(8 * bones, kMaxSegments); // rings enough to bend smoothly
+    if (!o->opt("stacks", stacks, json::closed(1, kMaxSegments))) return false;
+    r = {keyOf("cylinder %.9g %.9g %g %g", radius, height, slices, caps ? 1 : 0) + keyOf(" %g", stacks),
+         [=] { return makeCylinder(radius, height, slices, caps, stacks); }, bones};
+    return true;
+  }
+  default: { // cone
+    auto o = ObjectReader::open(v, {"type", "radius", "height", "slices", "cap", "morph"});
+    float radius = 0.5f, height = 1.0f;
+    int slices = 32;
+    bool cap = true;
+    if (!o || !o->opt("radius", radius, json::positive()) || !o->opt("height", height, json::positive()) ||
+        !o->opt("slices", slices, segments) || !o->opt("cap", cap))
+      return false;
+    r = {keyOf("cone %.9g %.9g %g %g", radius, height, slices, cap ? 1 : 0),
+         [=] { return makeCone(radius, height, slices, cap); }};
+    return true;
+  }
+  }
 }
 
 // Reads {"type": ..., parameters} and returns the index of the (possibly shared) mesh, or -1 on error.
@@ -40,71 +143,27 @@ int readProcedural(const Value& v, SceneBuild& build) {
   size_t type = 0;
   if (!Value(v.doc(), *it, json::memberPath(v.path(), "type")).readName(kTypes, std::size(kTypes), type))
     return -1;
-  const json::Range segments = json::closed(3, kMaxSegments);
-  float f[2] = {};
-  int n[2] = {};
-  bool flag = true;
-  switch (type) {
-  case 0: { // cube
-    auto o = ObjectReader::open(v, {"type", "size"});
-    f[0] = 1.0f;
-    if (!o || !o->opt("size", f[0], json::positive())) return -1;
-    return addShared(
-        build, keyOf("cube %.9g", f[0]), [](const float* f, const int*) { return makeCube(f[0]); }, f, n);
-  }
-  case 1: { // sphere
-    auto o = ObjectReader::open(v, {"type", "radius", "slices", "stacks"});
-    f[0] = 0.5f, n[0] = 32, n[1] = 16;
-    if (!o || !o->opt("radius", f[0], json::positive()) || !o->opt("slices", n[0], segments) ||
-        !o->opt("stacks", n[1], json::closed(2, kMaxSegments)))
-      return -1;
-    return addShared(
-        build, keyOf("sphere %.9g %g %g", f[0], n[0], n[1]),
-        [](const float* f, const int* n) { return makeUvSphere(f[0], n[0], n[1]); }, f, n);
-  }
-  case 2: { // plane
-    auto o = ObjectReader::open(v, {"type", "size", "divisions"});
-    f[0] = f[1] = 1.0f, n[0] = 1;
-    if (!o) return -1;
-    if (!o->optFloatsOrScalar("size", f, 2, json::positive()) ||
-        !o->opt("divisions", n[0], json::closed(1, kMaxSegments)))
-      return -1;
-    return addShared(
-        build, keyOf("plane %.9g %.9g %g", f[0], f[1], n[0]),
-        [](const float* f, const int* n) { return makePlane(f[0], f[1], n[0]); }, f, n);
-  }
-  case 3: { // torus
-    auto o =
-        ObjectReader::open(v, {"type", "major_radius", "minor_radius", "major_segments", "minor_segments"});
-    f[0] = 0.5f, f[1] = 0.2f, n[0] = 48, n[1] = 24;
-    if (!o || !o->opt("major_radius", f[0], json::positive()) ||
-        !o->opt("minor_radius", f[1], json::positive()) || !o->opt("major_segments", n[0], segments) ||
-        !o->opt("minor_segments", n[1], segments))
-      return -1;
-    // A tube wider than the ring self-intersects and turns part of its surface inside out.
-    if (!(f[1] < f[0])) return o->fail("minor_radius must be < major_radius"), -1;
-    return addShared(
-        build, keyOf("torus %.9g %.9g %g %g", f[0], f[1], n[0], n[1]),
-        [](const float* f, const int* n) { return makeTorus(f[0], f[1], n[0], n[1]); }, f, n);
-  }
-  default: { // cylinder, cone
-    const bool cone = type == 5;
-    const char* capKey = cone ? "cap" : "caps";
-    auto o = ObjectReader::open(v, {"type", "radius", "height", "slices", capKey});
-    f[0] = 0.5f, f[1] = 1.0f, n[0] = 32;
-    if (!o || !o->opt("radius", f[0], json::positive()) || !o->opt("height", f[1], json::positive()) ||
-        !o->opt("slices", n[0], segments) || !o->opt(capKey, flag))
-      return -1;
-    n[1] = flag ? 1 : 0;
-    if (cone)
-      return addShared(
-          build, keyOf("cone %.9g %.9g %g %g", f[0], f[1], n[0], n[1]),
-          [](const float* f, const int* n) { return makeCone(f[0], f[1], n[0], n[1] != 0); }, f, n);
-    return addShared(
-        build, keyOf("cylinder %.9g %.9g %g %g", f[0], f[1], n[0], n[1]),
-        [](const float* f, const int* n) { return makeCylinder(f[0], f[1], n[0], n[1] != 0); }, f, n);
-  }
-  }
+  MeshRecipe recipe;
+  if (!readRecipe(v, type, recipe)) return -1;
+  std::vector<std::pair<MorphShape, float>> targets;
+  if (auto m = v.json().find("morph");
+      m != v.json().end() &&
+      !readMorphTargets(Value(v.doc(), *m, json::memberPath(v.path(), "morph")), targets))
+    return -1;
+  std::string key = recipe.key;
+  if (recipe.bones > 0) key += keyOf(" bones %g", recipe.bones);
+  for (const auto& [shape, size] : targets)
+    key += keyOf(shape == MorphShape::Sphere ? " ->sphere %.9g" : " ->cube %.9g", size);
+  if (auto found = build.proceduralMeshes.find(key); found != build.proceduralMeshes.end())
+    return found->second;
+  Mesh mesh = recipe.make();
+  if (recipe.bones > 0) addAxisBones(mesh, recipe.bones);
+  for (const auto& [shape, size] : targets) addProjectedMorphTarget(mesh, shape, size);
+  const int index = int(build.scene.meshes.size());
+  build.scene.meshes.push_back(std::move(mesh));
+  build.proceduralMeshes[key] = index;
+  if (recipe.bones > 0) build.meshBones[index] = recipe.bones;
+  return index;
 }
 
 // {"gltf": "file.glb"}: imports the file once per scene (its meshes and materials are appended) and returns
@@ -127,6 +186,9 @@ const SceneBuild::Imported* readGltf(const Value& v, SceneBuild& build) {
   rec.meshBase = int(build.scene.meshes.size());
   rec.materialBase = int(build.scene.materials.size());
   rec.objects = imported->objects;
+  rec.nodes = imported->nodes;
+  rec.skins = imported->skins;
+  rec.animations = imported->animations;
   for (Mesh& m : imported->meshes) build.scene.meshes.push_back(std::move(m));
   for (Material& m : imported->materials) build.scene.materials.push_back(std::move(m));
   for (std::string& w : imported->warnings) build.scene.warnings.push_back(std::move(w));
@@ -161,17 +223,31 @@ bool readMaterialRef(const Value& v, SceneBuild& build, int& out) {
 }
 
 // Placements of an object: its transform, times each instance transform when there are instances.
-bool readPlacements(const ObjectReader& o, std::vector<glm::mat4>& out) {
-  glm::mat4 base(1.0f);
-  if (auto t = o.get("transform"); t && !readTransform(*t, base)) return false;
+// "instances" is an array of transforms, or {"count": n, "step": transform, "start": transform}: copy k is
+// step^k · start (each copy is the previous one moved by `step`).
+bool readPlacements(const ObjectReader& o, const glm::mat4& base, std::vector<glm::mat4>& out) {
   auto inst = o.get("instances");
   if (!inst) {
     out = {base};
     return true;
   }
-  if (!inst->isArray()) return inst->expected("an array of transforms");
-  if (inst->size() == 0) return inst->fail("must list at least one transform");
   out.clear();
+  if (inst->isObject()) {
+    auto g = ObjectReader::open(*inst, {"count", "step", "start"});
+    int count = 0;
+    glm::mat4 step(1.0f), start(1.0f);
+    auto countV = g ? g->require("count") : std::nullopt;
+    auto stepV = g ? g->require("step") : std::nullopt;
+    if (!countV || !stepV || !countV->read(count, json::closed(1, kMaxInstances)) ||
+        !readTransform(*stepV, step))
+      return false;
+    if (auto s = g->get("start"); s && !readTransform(*s, start)) return false;
+    glm::mat4 m = start;
+    for (int k = 0; k < count; ++k, m = step * m) out.push_back(base * m);
+    return true;
+  }
+  if (!inst->isArray()) return inst->expected("an array of transforms or {\"count\", \"step\"}");
+  if (inst->size() == 0) return inst->fail("must list at least one transform");
   for (size_t i = 0; i < inst->size(); ++i) {
     glm::mat4 m(1.0f);
     if (!readTransform(inst->at(i), m)) return false;
@@ -180,15 +256,82 @@ bool readPlacements(const ObjectReader& o, std::vector<glm::mat4>& out) {
   return true;
 }
 
+// "morph_weights": a number (one target) or one number per morph target of the mesh.
+bool readMorphWeights(const Value& v, const Mesh& mesh, std::vector<float>& out) {
+  const size_t n = mesh.morphTargets.size();
+  if (n == 0) return v.fail("the mesh has no morph targets (give the mesh a \"morph\" shape)");
+  out.assign(n, 0.0f);
+  if (v.isNumber() && n != 1)
+    return v.fail("expected an array of " + std::to_string(n) + " numbers (one per morph target)");
+  return v.readFloatsOrScalar(out.data(), n);
+}
+
+// A {"gltf": ...} entry's objects. With instances they are flattened (each part drawn once per placement
+// with the file's pose at load); otherwise they keep the file's nodes, attached under the entry's own node
+// by buildHierarchy.
+bool addGltfParts(const ObjectReader& o, const SceneBuild::Imported& imported, const Object& obj,
+                  int material, SceneBuild& build, SceneBuild::Entry& entry) {
+  if (entry.instanced && (!imported.skins.empty() || !imported.animations.empty()))
+    return o.get("instances")
+        ->fail("instances of a glTF file with skins or animations are not supported "
+               "(they are drawn with fixed transforms)");
+  if (!entry.instanced) entry.gltf = &imported;
+  for (size_t i = 0; i < imported.objects.size(); ++i) {
+    const Object& g = imported.objects[i];
+    if (g.mesh < 0) continue;
+    Object part = g;
+    part.name = obj.name + "/" + g.name;
+    part.mesh = g.mesh + imported.meshBase;
+    part.material = material >= 0     ? material
+                    : g.material >= 0 ? g.material + imported.materialBase
+                                      : defaultMaterial(build);
+    part.transforms.clear();
+    for (const glm::mat4& placement : obj.transforms)
+      for (const glm::mat4& local : g.transforms) part.transforms.push_back(placement * local);
+    if (!entry.gltf) part.node = part.skin = -1; // flattened: fixed transforms
+    entry.objects.push_back(int(build.scene.objects.size()));
+    entry.gltfObjects.push_back(int(i));
+    build.scene.objects.push_back(std::move(part));
+  }
+  return true;
+}
+
 } // namespace
 
 bool readObject(const Value& v, SceneBuild& build, size_t index) {
-  auto o = ObjectReader::open(v, {"name", "mesh", "material", "transform", "instances"});
+  auto o = ObjectReader::open(v, {"name", "mesh", "material", "transform", "instances", "parent", "animation",
+                                  "skin", "morph_weights"});
   if (!o) return false;
+  SceneBuild::Entry entry;
+  entry.self = v;
+  entry.name = "object" + std::to_string(index);
+  if (!o->opt("name", entry.name)) return false;
+  if (auto t = o->get("transform"); t && !readTransform(*t, entry.local)) return false;
+  if (auto p = o->get("parent")) {
+    if (!p->read(entry.parentName)) return false;
+    entry.parent = p;
+  }
+  entry.animation = o->get("animation");
+  entry.skin = o->get("skin");
+  entry.instanced = o->has("instances");
+  if (entry.instanced && (entry.parent || entry.animation || entry.skin))
+    return o->get("instances")
+        ->fail("an object with \"instances\" cannot also have \"parent\", "
+               "\"animation\" or \"skin\" (its copies have fixed transforms)");
+  if (!o->has("mesh")) {
+    for (const char* key : {"material", "instances", "skin", "morph_weights"})
+      if (auto k = o->get(key))
+        return k->fail(std::string("an entry without \"mesh\" is a group (a transform for its children) "
+                                   "and has no \"") +
+                       key + "\"");
+    entry.group = true;
+    build.entries.push_back(std::move(entry));
+    return true;
+  }
+  auto meshV = o->get("mesh");
   Object obj;
-  obj.name = "object" + std::to_string(index);
-  auto meshV = o->require("mesh");
-  if (!meshV || !o->opt("name", obj.name) || !readPlacements(*o, obj.transforms)) return false;
+  obj.name = entry.name;
+  if (!readPlacements(*o, entry.local.toMatrix(), obj.transforms)) return false;
   int material = -1;
   if (auto m = o->get("material"); m && !readMaterialRef(*m, build, material)) return false;
   if (!meshV->isObject()) return meshV->expected("an object");
@@ -196,25 +339,23 @@ bool readObject(const Value& v, SceneBuild& build, size_t index) {
   if (!meshV->json().contains("gltf")) {
     obj.mesh = readProcedural(*meshV, build);
     if (obj.mesh < 0) return false;
+    const Mesh& mesh = build.scene.meshes[size_t(obj.mesh)];
+    obj.morphWeights = mesh.defaultWeights;
+    if (auto w = o->get("morph_weights"); w && !readMorphWeights(*w, mesh, obj.morphWeights)) return false;
+    if (build.meshBones.count(obj.mesh) && !entry.skin)
+      return meshV->fail("a mesh with \"bones\" needs a \"skin\" on its object");
     obj.material = material >= 0 ? material : defaultMaterial(build);
+    entry.objects.push_back(int(build.scene.objects.size()));
     build.scene.objects.push_back(std::move(obj));
+    build.entries.push_back(std::move(entry));
     return true;
   }
+  for (const char* key : {"skin", "morph_weights"})
+    if (auto k = o->get(key))
+      return k->fail(std::string("\"") + key + "\" applies to procedural meshes, not to glTF files");
   const SceneBuild::Imported* imported = readGltf(*meshV, build);
-  if (!imported) return false;
-  for (const Object& g : imported->objects) {
-    if (g.mesh < 0) continue;
-    Object part;
-    part.name = obj.name + "/" + g.name;
-    part.mesh = g.mesh + imported->meshBase;
-    part.material = material >= 0     ? material
-                    : g.material >= 0 ? g.material + imported->materialBase
-                                      : defaultMaterial(build);
-    part.transforms.clear();
-    for (const glm::mat4& placement : obj.transforms)
-      for (const glm::mat4& local : g.transforms) part.transforms.push_back(placement * local);
-    build.scene.objects.push_back(std::move(part));
-  }
+  if (!imported || !addGltfParts(*o, *imported, obj, material, build, entry)) return false;
+  build.entries.push_back(std::move(entry));
   return true;
 }
 

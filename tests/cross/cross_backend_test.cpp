@@ -58,8 +58,9 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> out;
-  for (const char* s : {"default", "shading-frequencies", "projection-ortho", "projection-perspective",
-                        "alpha-modes", "lights"})
+  for (const char* s :
+       {"default", "shading-frequencies", "projection-ortho", "projection-perspective", "alpha-modes",
+        "lights", "skinning", "gimbal-lock", "slerp-path", "instancing", "morph"})
     out.push_back({s, fs::path("assets/scenes") / (std::string(s) + ".json"), false});
   for (const char* m : {"Triangle", "TriangleWithoutIndices", "SimpleMeshes", "BoxVertexColors", "OrientationTest",
                         "Cameras", "AnimatedTriangle", "SimpleMorph", "SimpleSkin", "RiggedSimple",

@@ -109,7 +109,8 @@ TEST(SceneJsonErrors, OutOfRange) {
 
 TEST(SceneJsonErrors, MissingRequiredKeys) {
   EXPECT_EQ(errorOf(R"({"objects": [{"name": "a"}]})"),
-            "scene.json: $.objects[0]: missing required key 'mesh'");
+            "scene.json: $.objects[0]: missing required key 'mesh' (an entry without a mesh is a group, "
+            "which must be some object's \"parent\")");
   EXPECT_EQ(errorOf(R"({"lights": []})"), "scene.json: $: missing required key 'objects'");
   EXPECT_EQ(errorOf(R"({"objects": [], "lights": [{"irradiance": 1}]})"),
             "scene.json: $.lights[0]: missing required key 'direction'");
@@ -139,9 +140,8 @@ TEST(SceneJsonErrors, BadNamesListTheValidOnes) {
 TEST(SceneJsonErrors, ConflictingForms) {
   EXPECT_EQ(
       errorOf(withObject(R"("transform": {"rotate": {"euler_deg": [0, 0, 0], "quaternion": [0, 0, 0, 1]}})")),
-      "scene.json: $.objects[0].transform.rotate: give exactly one of \"euler_deg\", \"axis\" + "
-      "\"angle_deg\", "
-      "or \"quaternion\"");
+      "scene.json: $.objects[0].transform.rotate: give exactly one of \"euler_deg\", \"hpr_deg\", "
+      "\"axis\" + \"angle_deg\", or \"quaternion\"");
   EXPECT_EQ(errorOf(R"({"objects": [], "camera": {}, "cameras": []})"),
             "scene.json: $: give either \"camera\" or \"cameras\", not both");
   EXPECT_EQ(errorOf(R"({"objects": [], "camera": {"type": "orthographic", "xmag": 1, "left": -1}})"),
