@@ -1,7 +1,8 @@
-// Every scene under assets/scenes rendered on lavapipe and compared with its reviewed golden:
-// per-channel |Δ| <= 2/255 on >= 99.9 % of pixels (GoldenRule defaults), zero validation messages.
-// Vulkan only (RenderTest): a golden is a reviewed lavapipe picture, not an independent answer, and the
-// cross-backend suite (tests/cross) already holds the CPU backend to lavapipe on these scenes.
+// Every scene under assets/scenes rendered and compared with its reviewed golden: per-channel |Δ| <= 2/255
+// on >= 99.9 % of pixels (GoldenRule defaults), zero validation messages. On both backends: the golden is
+// a reviewed lavapipe picture, recorded (RTR_UPDATE_GOLDEN=1) by the Vulkan run only; the CPU run compares
+// with it and never writes it. custom-effect runs its own GLSL, which only the Vulkan backend can run.
+#include "core/image_io.h"
 #include "render_fixture.h"
 
 #include <filesystem>
@@ -9,19 +10,50 @@
 namespace rtr::test {
 namespace {
 
-class SceneGolden : public RenderTest, public ::testing::WithParamInterface<std::string> {};
+const std::vector<std::string> kScenes = {"default",     "shading-frequencies", "projection-ortho",
+                                          "projection-perspective", "alpha-modes", "lights",
+                                          "custom-effect", "skinning", "gimbal-lock", "slerp-path",
+                                          "instancing", "morph"};
+
+struct GoldenCase {
+  std::string scene;
+  render::Backend backend;
+};
+
+class SceneGolden : public RenderFixture, public ::testing::WithParamInterface<GoldenCase> {
+protected:
+  render::Backend backend() const override { return GetParam().backend; }
+};
 
 TEST_P(SceneGolden, MatchesGolden) {
-  const std::string name = GetParam();
+  const std::string name = GetParam().scene;
   scene::Scene s = loadAsset("scenes/" + name + ".json");
   Image image = renderOk(s, smallFrame());
-  EXPECT_TRUE(matchesGolden(image, "scenes/" + name, {}, provenance()));
+  if (backend() == render::Backend::Vulkan) {
+    EXPECT_TRUE(matchesGolden(image, "scenes/" + name, {}, provenance()));
+    return;
+  }
+  auto golden = readImage(sourceDir() / "tests" / "golden" / "scenes" / (name + ".png"));
+  ASSERT_TRUE(golden.ok()) << golden.error().message;
+  EXPECT_TRUE(imagesMatch(*golden, image, "cpu/scenes/" + name, {}));
 }
 
-INSTANTIATE_TEST_SUITE_P(Assets, SceneGolden,
-                         ::testing::Values("default", "shading-frequencies", "projection-ortho",
-                                           "projection-perspective", "alpha-modes", "lights",
-                                           "custom-effect"));
+std::vector<GoldenCase> goldenCases() {
+  std::vector<GoldenCase> out;
+  for (const std::string& s : kScenes) {
+    out.push_back({s, render::Backend::Vulkan});
+    if (s != "custom-effect") out.push_back({s, render::Backend::Cpu});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Assets, SceneGolden, ::testing::ValuesIn(goldenCases()),
+                         [](const ::testing::TestParamInfo<GoldenCase>& i) {
+                           std::string n = i.param.scene + "_" + backendName(i.param.backend);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
 
 TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
   Image image = renderOk(loadAsset("scenes/default.json"), smallFrame(4));
@@ -30,9 +62,7 @@ TEST_F(RenderTest, DefaultSceneMsaa4MatchesGolden) {
 
 // Every assets scene file is covered by the list above (a new scene without a golden test fails here).
 TEST(SceneAssets, EverySceneHasAGoldenTest) {
-  const std::vector<std::string> listed = {
-      "default", "shading-frequencies", "projection-ortho", "projection-perspective", "alpha-modes",
-      "lights",  "custom-effect"};
+  const std::vector<std::string>& listed = kScenes;
   for (const auto& entry : std::filesystem::directory_iterator(sourceDir() / "assets" / "scenes")) {
     if (entry.path().extension() != ".json") continue;
     const std::string stem = entry.path().stem().string();
