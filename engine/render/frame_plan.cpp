@@ -1,5 +1,6 @@
 #include "render/frame_plan.h"
 
+#include "core/transform.h"
 #include "gfx/shading.h"
 #include "render/deformation.h"
 
@@ -142,13 +143,33 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     const auto& mesh = scene.meshes[object.mesh];
     const glm::vec3 localCenter = 0.5f * (mesh.boundsMin + mesh.boundsMax);
     const bool splitInstances = options.drawPerObject || m.alphaMode == scene::AlphaMode::Blend;
+    // A reflecting model transform (negative determinant, note §4.1.3) reverses the winding of every
+    // triangle on screen, so a mirrored instance's front faces are the other winding: such instances get
+    // the opposite frontFace, in a draw of their own (consecutive instances with the same handedness share
+    // one, so the order of instances is kept).
+    const gfx::FrontFace front = d.desc.raster.front;
+    const auto handed = [front](bool mirrored) {
+      if (!mirrored) return front;
+      return front == gfx::FrontFace::CounterClockwise ? gfx::FrontFace::Clockwise : gfx::FrontFace::CounterClockwise;
+    };
     d.firstInstance = uint32_t(plan.instances.size());
-    d.instanceCount = uint32_t(transforms.size());
+    d.instanceCount = 0;
     for (size_t i = 0; i < transforms.size(); ++i) {
       const glm::mat4& model = transforms[i];
+      const bool mirrored = flipsWinding(model);
       plan.instances.push_back(instanceRecord(model));
-      if (!splitInstances) continue;
+      if (!splitInstances) {
+        if (d.instanceCount > 0 && handed(mirrored) != d.desc.raster.front) {
+          plan.draws.push_back(d);
+          d.firstInstance = uint32_t(plan.instances.size() - 1);
+          d.instanceCount = 0;
+        }
+        d.desc.raster.front = handed(mirrored);
+        ++d.instanceCount;
+        continue;
+      }
       PlannedDraw one = d;
+      one.desc.raster.front = handed(mirrored);
       one.firstInstance = uint32_t(plan.instances.size() - 1);
       one.instanceCount = 1;
       if (m.alphaMode == scene::AlphaMode::Blend) {

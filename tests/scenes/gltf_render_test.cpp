@@ -180,6 +180,28 @@ TEST_P(GltfRender, UnlitQuadStoresTheEncodedBaseColour) {
                              << ", " << int(image.u8[1]) << ", " << int(image.u8[2]);
 }
 
+// A node scaled by -1 in x mirrors its mesh: the triangles' winding on screen reverses, and glTF (§3.7.4)
+// says the front face follows the determinant, so the renderer flips frontFace for such instances. A
+// single-sided quad facing the camera must therefore still be drawn (were the flip missing, it would be
+// culled and the frame would be the clear colour), and, the quad being symmetric, exactly as unmirrored.
+TEST_P(GltfRender, MirroredNodeKeepsItsFrontFaces) {
+  const glm::vec3 c(0.9f, 0.5f, 0.1f);
+  Image images[2];
+  for (int mirrored = 0; mirrored < 2; ++mirrored) {
+    GltfFile g;
+    addFrontCamera(g);
+    const int mesh = addQuad(g, gltfgen::quadXY(-0.5f, -0.5f, 0.5f, 0.5f, 0), gltfgen::unlitMaterial(glm::vec4(c, 1)));
+    json node = {{"mesh", mesh}};
+    if (mirrored) node["scale"] = {-1.0, 1.0, 1.0};
+    g.addNode(node);
+    images[mirrored] = renderFile(g.write(mirrored ? "mirrored.gltf" : "plain.gltf"), frame());
+  }
+  ASSERT_FALSE(images[1].empty());
+  const int cx = images[1].width / 2, cy = images[1].height / 2;
+  EXPECT_NEAR(images[1].u8[images[1].index(cx, cy, 0)], gltfgen::srgbByte(c.r), 1.0) << "the mirrored quad was culled";
+  EXPECT_EQ(images[0].u8, images[1].u8) << "mirroring a symmetric quad changes nothing on screen";
+}
+
 // glTF POINTS and LINES (Vulkan point and line lists, note §2.4 "points and lines"), unlit: a size-1 point
 // covers the one pixel whose square contains its projection; a width-1 line through a row covers exactly
 // that row between its ends. Positions are chosen so no projection is within 0.1 px of a pixel boundary
