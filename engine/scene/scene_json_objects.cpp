@@ -300,7 +300,7 @@ bool addGltfParts(const ObjectReader& o, const SceneBuild::Imported& imported, c
 
 bool readObject(const Value& v, SceneBuild& build, size_t index) {
   auto o = ObjectReader::open(v, {"name", "mesh", "material", "transform", "instances", "parent", "animation",
-                                  "skin", "morph_weights"});
+                                  "skin", "morph_weights", "skinning"});
   if (!o) return false;
   SceneBuild::Entry entry;
   entry.self = v;
@@ -319,7 +319,7 @@ bool readObject(const Value& v, SceneBuild& build, size_t index) {
         ->fail("an object with \"instances\" cannot also have \"parent\", "
                "\"animation\" or \"skin\" (its copies have fixed transforms)");
   if (!o->has("mesh")) {
-    for (const char* key : {"material", "instances", "skin", "morph_weights"})
+    for (const char* key : {"material", "instances", "skin", "morph_weights", "skinning"})
       if (auto k = o->get(key))
         return k->fail(std::string("an entry without \"mesh\" is a group (a transform for its children) "
                                    "and has no \"") +
@@ -337,6 +337,9 @@ bool readObject(const Value& v, SceneBuild& build, size_t index) {
   if (!meshV->isObject()) return meshV->expected("an object");
 
   if (!meshV->json().contains("gltf")) {
+    if (auto k = o->get("skinning"))
+      return k->fail("\"skinning\" picks the method for a glTF file's skins; a procedural mesh gives it as "
+                     "\"skin\": {\"method\": ...}");
     obj.mesh = readProcedural(*meshV, build);
     if (obj.mesh < 0) return false;
     const Mesh& mesh = build.scene.meshes[size_t(obj.mesh)];
@@ -355,6 +358,20 @@ bool readObject(const Value& v, SceneBuild& build, size_t index) {
       return k->fail(std::string("\"") + key + "\" applies to procedural meshes, not to glTF files");
   const SceneBuild::Imported* imported = readGltf(*meshV, build);
   if (!imported || !addGltfParts(*o, *imported, obj, material, build, entry)) return false;
+  // "skinning": the vertex-blending method for the file's skins (note §4.4), LBS by default.
+  if (auto k = o->get("skinning")) {
+    std::string method;
+    if (!k->read(method)) return false;
+    SkinningMethod m;
+    if (method == "linear")
+      m = SkinningMethod::Linear;
+    else if (method == "dual-quaternion")
+      m = SkinningMethod::DualQuaternion;
+    else
+      return k->fail("expected \"linear\" or \"dual-quaternion\" (got \"" + method + "\")");
+    if (imported->skins.empty()) return k->fail("the glTF file has no skins");
+    for (int i : entry.objects) build.scene.objects[size_t(i)].skinning = m;
+  }
   build.entries.push_back(std::move(entry));
   return true;
 }
