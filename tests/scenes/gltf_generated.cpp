@@ -66,11 +66,35 @@ int GltfFile::addCamera(const json& camera) {
   return int(cameras_.size()) - 1;
 }
 
+void GltfFile::addAnimation(int node, const std::string& path, const std::vector<float>& times,
+                            const std::vector<float>& values, const std::string& interpolation) {
+  const size_t timesAt = append(bytes_, times), valuesAt = append(bytes_, values);
+  const int view = int(views_.size()), accessor = int(accessors_.size());
+  views_.push_back({{"buffer", 0}, {"byteOffset", timesAt}, {"byteLength", times.size() * 4}});
+  views_.push_back({{"buffer", 0}, {"byteOffset", valuesAt}, {"byteLength", values.size() * 4}});
+  const float t0 = times.empty() ? 0.0f : times.front(), t1 = times.empty() ? 0.0f : times.back();
+  accessors_.push_back({{"bufferView", view},
+                        {"componentType", 5126},
+                        {"count", times.size()},
+                        {"type", "SCALAR"},
+                        {"min", {t0}},
+                        {"max", {t1}}});
+  const size_t components = path == "rotation" ? 4 : 3;
+  accessors_.push_back({{"bufferView", view + 1},
+                        {"componentType", 5126},
+                        {"count", values.size() / components},
+                        {"type", components == 4 ? "VEC4" : "VEC3"}});
+  animations_.push_back(
+      {{"samplers", json::array({{{"input", accessor}, {"output", accessor + 1}, {"interpolation", interpolation}}})},
+       {"channels", json::array({{{"sampler", 0}, {"target", {{"node", node}, {"path", path}}}}})}});
+}
+
 json GltfFile::withoutBuffer() const {
   json j = {{"asset", {{"version", "2.0"}}}, {"scene", 0},           {"nodes", nodes_}, {"meshes", meshes_},
             {"accessors", accessors_},       {"bufferViews", views_}};
   if (!materials_.empty()) j["materials"] = materials_;
   if (!cameras_.empty()) j["cameras"] = cameras_;
+  if (!animations_.empty()) j["animations"] = animations_;
   std::vector<bool> isChild(nodes_.size(), false);
   for (const auto& n : nodes_)
     if (n.contains("children"))

@@ -29,6 +29,10 @@ public:
   int addMaterial(const json& material);
   int addNode(const json& node);
   int addCamera(const json& camera);
+  // One animation with one channel: `path` ("translation", "rotation", "scale") of `node`, key `times`,
+  // `values` (3 or 4 floats per key), interpolation "LINEAR" / "STEP" / "CUBICSPLINE".
+  void addAnimation(int node, const std::string& path, const std::vector<float>& times,
+                    const std::vector<float>& values, const std::string& interpolation = "LINEAR");
   json toJson() const;                                        // buffer as a base64 data URI
   std::vector<uint8_t> toGlb() const;                         // buffer in the BIN chunk
   std::filesystem::path write(const std::string& name) const; // into gltftest::testDir(); .gltf or .glb
@@ -37,7 +41,7 @@ private:
   json withoutBuffer() const;
   std::vector<uint8_t> bytes_;
   json meshes_ = json::array(), materials_ = json::array(), nodes_ = json::array(), cameras_ = json::array();
-  json accessors_ = json::array(), views_ = json::array();
+  json accessors_ = json::array(), views_ = json::array(), animations_ = json::array();
 };
 
 // KHR_materials_unlit: the pixel is the base colour, whatever the lights (so tests know it exactly).

@@ -8,9 +8,11 @@
 //    on both backends (GltfRender.<Test>/vulkan and /cpu), so each is checked against these answers and
 //    not only against the other;
 //  - `rtr render` on a generated .glb from the command line.
+#include "core/image_compare.h"
 #include "core/image_io.h"
 #include "gltf_generated.h"
 #include "render_fixture.h"
+#include "scene/animation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -200,6 +202,44 @@ TEST_P(GltfRender, MirroredNodeKeepsItsFrontFaces) {
   const int cx = images[1].width / 2, cy = images[1].height / 2;
   EXPECT_NEAR(images[1].u8[images[1].index(cx, cy, 0)], gltfgen::srgbByte(c.r), 1.0) << "the mirrored quad was culled";
   EXPECT_EQ(images[0].u8, images[1].u8) << "mirroring a symmetric quad changes nothing on screen";
+}
+
+// glTF animation end to end (note §4.3 slerp, glTF §3.11): a quad whose node is animated — translation
+// LINEAR from (-0.6, 0, 0) at 0 s to (0.6, 0.2, 0) at 2 s, rotation LINEAR from identity to 90° about z —
+// posed at t = 0.5 s must render exactly like a static node with the transform worked out by hand:
+// translation = lerp at 1/4 = (-0.3, 0.05, 0), rotation = slerp at 1/4 = 22.5° about z.
+TEST_P(GltfRender, AnimatedNodeAtTimeTRendersLikeTheStaticPose) {
+  const glm::vec3 c(0.3f, 0.6f, 0.9f);
+  const float s = std::sin(glm::radians(22.5f / 2)), w = std::cos(glm::radians(22.5f / 2));
+  Image images[2];
+  for (int animated = 0; animated < 2; ++animated) {
+    GltfFile g;
+    addFrontCamera(g);
+    const int mesh =
+        addQuad(g, gltfgen::quadXY(-0.4f, -0.25f, 0.4f, 0.25f, 0), gltfgen::unlitMaterial(glm::vec4(c, 1)));
+    if (animated) {
+      const int node = g.addNode({{"mesh", mesh}});
+      g.addAnimation(node, "translation", {0.0f, 2.0f}, {-0.6f, 0.0f, 0.0f, 0.6f, 0.2f, 0.0f});
+      const float h = std::sqrt(0.5f);
+      g.addAnimation(node, "rotation", {0.0f, 2.0f}, {0, 0, 0, 1, 0, 0, h, h});
+    } else {
+      g.addNode({{"mesh", mesh}, {"translation", {-0.3, 0.05, 0.0}}, {"rotation", {0.0, 0.0, s, w}}});
+    }
+    auto scene = scene::loadScene(g.write(animated ? "animated.gltf" : "static.gltf"));
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    ASSERT_TRUE(scene::poseAt(*scene, 0.5f).ok());
+    auto image = renderer().render(*scene, frame());
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    EXPECT_TRUE(writeImage(gltfgen::gltftest::testDir() / (animated ? "animated.png" : "static.png"), *image).ok());
+    images[animated] = std::move(*image);
+  }
+  auto stats = compareImages(images[0], images[1], 1.0 / 255);
+  ASSERT_TRUE(stats.ok());
+  EXPECT_EQ(stats->pixelsOver, 0) << formatDiffStats(*stats);
+  long background = 0;
+  for (int y = 0; y < images[1].height; ++y)
+    for (int x = 0; x < images[1].width; ++x) background += gltfgen::isBackground(images[1], x, y, kBackground);
+  EXPECT_GT(images[1].width * images[1].height - background, 1000) << "the quad is on screen";
 }
 
 // glTF POINTS and LINES (Vulkan point and line lists, note §2.4 "points and lines"), unlit: a size-1 point
