@@ -150,7 +150,8 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     const gfx::FrontFace front = d.desc.raster.front;
     const auto handed = [front](bool mirrored) {
       if (!mirrored) return front;
-      return front == gfx::FrontFace::CounterClockwise ? gfx::FrontFace::Clockwise : gfx::FrontFace::CounterClockwise;
+      return front == gfx::FrontFace::CounterClockwise ? gfx::FrontFace::Clockwise
+                                                       : gfx::FrontFace::CounterClockwise;
     };
     d.firstInstance = uint32_t(plan.instances.size());
     d.instanceCount = 0;

@@ -11,7 +11,6 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,20 +21,20 @@ struct Scene;
 
 struct Node {
   std::string name;
-  int parent = -1;                      // index into Scene::nodes; parents come before their children
-  glm::vec3 translation{0.0f};          // local = T * R * S (glTF's order)
+  int parent = -1;                            // index into Scene::nodes; parents come before their children
+  glm::vec3 translation{0.0f};                // local = T * R * S (glTF's order)
   glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f}; // glm::quat is (w, x, y, z)
   glm::vec3 scale{1.0f};
-  std::optional<glm::mat4> matrix;      // a fixed local matrix instead of T*R*S (glTF "matrix"; not animatable)
-  std::vector<float> weights;           // morph target weights of the node's mesh (empty: the mesh's defaults)
-  glm::mat4 world{1.0f};                // parent's world * local, written by poseAt()
+  std::optional<glm::mat4> matrix; // a fixed local matrix instead of T*R*S (glTF "matrix"; not animatable)
+  std::vector<float> weights;      // morph target weights of the node's mesh (empty: the mesh's defaults)
+  glm::mat4 world{1.0f};           // parent's world * local, written by poseAt()
 };
 
 // Vertex blending (note §4.4): each skinned vertex is blended by up to four joints.
 struct Skin {
   std::string name;
-  std::vector<int> joints;             // node indices
-  std::vector<glm::mat4> inverseBind;  // per joint: bind-pose world -> joint space (glTF inverseBindMatrices)
+  std::vector<int> joints;            // node indices
+  std::vector<glm::mat4> inverseBind; // per joint: bind-pose world -> joint space (glTF inverseBindMatrices)
   std::vector<glm::mat4> jointMatrices; // per joint: world(joint) * inverseBind, written by poseAt()
 };
 
@@ -47,7 +46,7 @@ enum class AnimatedProperty : uint8_t { Translation, Rotation, Scale, Weights, C
 struct AnimationSampler {
   std::vector<float> input;  // key times in seconds, strictly increasing
   std::vector<float> output; // per key `components` floats (CUBICSPLINE: in-tangent, value, out-tangent)
-  int components = 3;        // 3 (translation, scale), 4 (rotation quaternion x, y, z, w), weights: target count
+  int components = 3; // 3 (translation, scale), 4 (rotation quaternion x, y, z, w), weights: target count
   Interpolation interpolation = Interpolation::Linear;
 };
 

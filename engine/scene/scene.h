@@ -6,13 +6,12 @@
 #include "gfx/vertex.h"
 #include "scene/animation.h"
 
+#include <cstdint>
+#include <filesystem>
 #include <glm/gtc/type_precision.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-
-#include <cstdint>
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,10 +84,10 @@ enum class ProjectionType : uint8_t { Perspective, Orthographic };
 struct Camera {
   std::string name;
   ProjectionType projection = ProjectionType::Perspective;
-  float yfov = 0.785398163f;           // perspective: vertical field of view, radians
-  std::optional<float> aspect;         // perspective: width/height; absent = the target's
-  float znear = 0.1f;                  // both: distance to the near plane (> 0 for perspective)
-  float zfar = 100.0f;                 // both: distance to the far plane
+  float yfov = 0.785398163f;   // perspective: vertical field of view, radians
+  std::optional<float> aspect; // perspective: width/height; absent = the target's
+  float znear = 0.1f;          // both: distance to the near plane (> 0 for perspective)
+  float zfar = 100.0f;         // both: distance to the far plane
   // orthographic: view volume in camera space (x: left..right, y: bottom..top). glTF's xmag/ymag
   // become -xmag..xmag, -ymag..ymag.
   float left = -1.0f, right = 1.0f, bottom = -1.0f, top = 1.0f;
@@ -108,7 +107,7 @@ struct Scene {
   std::vector<Object> objects;
   std::vector<Camera> cameras;
   std::vector<DirectionalLight> lights;
-  std::vector<Node> nodes;           // the transform hierarchy (glTF nodes; JSON objects with a parent)
+  std::vector<Node> nodes; // the transform hierarchy (glTF nodes; JSON objects with a parent)
   std::vector<Skin> skins;
   std::vector<Animation> animations;
   glm::vec3 ambient{0.03f};            // ambient term: L_o += ambient ⊗ c_diff

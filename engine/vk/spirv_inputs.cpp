@@ -10,12 +10,12 @@ constexpr uint32_t kOpDecorate = 71, kOpVariable = 59;
 constexpr uint32_t kDecorationLocation = 30, kStorageInput = 1;
 
 struct Module {
-  std::map<uint32_t, uint32_t> location;    // variable id -> Location
-  std::map<uint32_t, uint32_t> inputType;   // Input variable id -> its pointer type id
-  std::map<uint32_t, uint32_t> pointee;     // pointer type id -> pointee type id
-  std::map<uint32_t, uint32_t> matrixCols;  // matrix type id -> column count
+  std::map<uint32_t, uint32_t> location;                   // variable id -> Location
+  std::map<uint32_t, uint32_t> inputType;                  // Input variable id -> its pointer type id
+  std::map<uint32_t, uint32_t> pointee;                    // pointer type id -> pointee type id
+  std::map<uint32_t, uint32_t> matrixCols;                 // matrix type id -> column count
   std::map<uint32_t, std::pair<uint32_t, uint32_t>> array; // array type id -> (element type, length id)
-  std::map<uint32_t, uint32_t> constant;    // 32-bit integer constant id -> value
+  std::map<uint32_t, uint32_t> constant;                   // 32-bit integer constant id -> value
 };
 
 // Locations a variable of `type` occupies: one per column of a matrix, times the length of an array.

@@ -9,20 +9,18 @@
 // - 4 samples: at most 0.1 % of pixels over 8/255.
 // Scenes that only the Vulkan backend can draw (effects with their own shaders: the CPU has C++ twins of
 // the built-in shaders only) are checked to fail on the CPU with one clear line instead.
+#include "core/image_compare.h"
+#include "core/image_io.h"
 #include "render/renderer.h"
 #include "scene/load.h"
 #include "support/golden.h"
 #include "support/image_checks.h"
 #include "support/paths.h"
 
-#include "core/image_compare.h"
-#include "core/image_io.h"
-
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <memory>
 #include <cctype>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -62,9 +60,9 @@ std::vector<Case> cases() {
        {"default", "shading-frequencies", "projection-ortho", "projection-perspective", "alpha-modes",
         "lights", "skinning", "gimbal-lock", "slerp-path", "instancing", "morph"})
     out.push_back({s, fs::path("assets/scenes") / (std::string(s) + ".json"), false});
-  for (const char* m : {"Triangle", "TriangleWithoutIndices", "SimpleMeshes", "BoxVertexColors", "OrientationTest",
-                        "Cameras", "AnimatedTriangle", "SimpleMorph", "SimpleSkin", "RiggedSimple",
-                        "TextureCoordinateTest"})
+  for (const char* m :
+       {"Triangle", "TriangleWithoutIndices", "SimpleMeshes", "BoxVertexColors", "OrientationTest", "Cameras",
+        "AnimatedTriangle", "SimpleMorph", "SimpleSkin", "RiggedSimple", "TextureCoordinateTest"})
     out.push_back({m, fs::path("gltf-samples") / m / (std::string(m) + ".gltf"), true});
   return out;
 }

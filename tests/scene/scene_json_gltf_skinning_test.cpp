@@ -11,7 +11,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path simpleSkin() { return test::sharedDir() / "gltf-samples" / "SimpleSkin" / "SimpleSkin.gltf"; }
+fs::path simpleSkin() {
+  return test::sharedDir() / "gltf-samples" / "SimpleSkin" / "SimpleSkin.gltf";
+}
 
 Result<Scene> withSkinning(const std::string& skinning) {
   const std::string text = R"({"objects": [{"mesh": {"gltf": ")" + simpleSkin().string() + "\"}" +
@@ -42,9 +44,11 @@ TEST(SceneJsonGltfSkinning, BadValuesNameThePath) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.error().message.find("$.objects[0].skinning"), std::string::npos) << bad.error().message;
   EXPECT_NE(bad.error().message.find("dual-quaternion"), std::string::npos) << bad.error().message;
-  auto procedural = parseSceneJson(R"({"objects": [{"mesh": {"type": "cube"}, "skinning": "linear"}]})", "scene.json");
+  auto procedural =
+      parseSceneJson(R"({"objects": [{"mesh": {"type": "cube"}, "skinning": "linear"}]})", "scene.json");
   ASSERT_FALSE(procedural.ok());
-  EXPECT_NE(procedural.error().message.find("skin\": {\"method\""), std::string::npos) << procedural.error().message;
+  EXPECT_NE(procedural.error().message.find("skin\": {\"method\""), std::string::npos)
+      << procedural.error().message;
 }
 
 } // namespace

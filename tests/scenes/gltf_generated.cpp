@@ -85,7 +85,8 @@ void GltfFile::addAnimation(int node, const std::string& path, const std::vector
                         {"count", values.size() / components},
                         {"type", components == 4 ? "VEC4" : "VEC3"}});
   animations_.push_back(
-      {{"samplers", json::array({{{"input", accessor}, {"output", accessor + 1}, {"interpolation", interpolation}}})},
+      {{"samplers",
+        json::array({{{"input", accessor}, {"output", accessor + 1}, {"interpolation", interpolation}}})},
        {"channels", json::array({{{"sampler", 0}, {"target", {{"node", node}, {"path", path}}}}})}});
 }
 

@@ -192,7 +192,8 @@ TEST_P(GltfRender, MirroredNodeKeepsItsFrontFaces) {
   for (int mirrored = 0; mirrored < 2; ++mirrored) {
     GltfFile g;
     addFrontCamera(g);
-    const int mesh = addQuad(g, gltfgen::quadXY(-0.5f, -0.5f, 0.5f, 0.5f, 0), gltfgen::unlitMaterial(glm::vec4(c, 1)));
+    const int mesh =
+        addQuad(g, gltfgen::quadXY(-0.5f, -0.5f, 0.5f, 0.5f, 0), gltfgen::unlitMaterial(glm::vec4(c, 1)));
     json node = {{"mesh", mesh}};
     if (mirrored) node["scale"] = {-1.0, 1.0, 1.0};
     g.addNode(node);
@@ -200,7 +201,8 @@ TEST_P(GltfRender, MirroredNodeKeepsItsFrontFaces) {
   }
   ASSERT_FALSE(images[1].empty());
   const int cx = images[1].width / 2, cy = images[1].height / 2;
-  EXPECT_NEAR(images[1].u8[images[1].index(cx, cy, 0)], gltfgen::srgbByte(c.r), 1.0) << "the mirrored quad was culled";
+  EXPECT_NEAR(images[1].u8[images[1].index(cx, cy, 0)], gltfgen::srgbByte(c.r), 1.0)
+      << "the mirrored quad was culled";
   EXPECT_EQ(images[0].u8, images[1].u8) << "mirroring a symmetric quad changes nothing on screen";
 }
 
@@ -230,7 +232,8 @@ TEST_P(GltfRender, AnimatedNodeAtTimeTRendersLikeTheStaticPose) {
     ASSERT_TRUE(scene::poseAt(*scene, 0.5f).ok());
     auto image = renderer().render(*scene, frame());
     ASSERT_TRUE(image.ok()) << image.error().message;
-    EXPECT_TRUE(writeImage(gltfgen::gltftest::testDir() / (animated ? "animated.png" : "static.png"), *image).ok());
+    EXPECT_TRUE(
+        writeImage(gltfgen::gltftest::testDir() / (animated ? "animated.png" : "static.png"), *image).ok());
     images[animated] = std::move(*image);
   }
   auto stats = compareImages(images[0], images[1], 1.0 / 255);
@@ -238,7 +241,8 @@ TEST_P(GltfRender, AnimatedNodeAtTimeTRendersLikeTheStaticPose) {
   EXPECT_EQ(stats->pixelsOver, 0) << formatDiffStats(*stats);
   long background = 0;
   for (int y = 0; y < images[1].height; ++y)
-    for (int x = 0; x < images[1].width; ++x) background += gltfgen::isBackground(images[1], x, y, kBackground);
+    for (int x = 0; x < images[1].width; ++x)
+      background += gltfgen::isBackground(images[1], x, y, kBackground);
   EXPECT_GT(images[1].width * images[1].height - background, 1000) << "the quad is on screen";
 }
 
@@ -250,7 +254,9 @@ TEST_P(GltfRender, PointsAndLinesCoverTheirPixels) {
   const glm::vec3 c(0.2f, 1.0f, 0.4f);
   // World units per pixel at the camera's distance 3 (180 px tall frame), to aim at pixel positions.
   const float perPixel = 3.0f * std::tan(kYfov / 2) / 90.0f;
-  const auto at = [&](float px, float py) { return glm::vec3((px - 160) * perPixel, (90 - py) * perPixel, 0); };
+  const auto at = [&](float px, float py) {
+    return glm::vec3((px - 160) * perPixel, (90 - py) * perPixel, 0);
+  };
   const std::vector<glm::vec3> points = {at(138.5f, 70.5f), at(190.4f, 103.6f), at(165.7f, 52.3f)};
   const std::vector<glm::vec3> line = {at(100.2f, 123.3f), at(220.8f, 123.3f)};
   GltfFile g;

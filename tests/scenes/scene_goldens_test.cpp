@@ -10,10 +10,12 @@
 namespace rtr::test {
 namespace {
 
-const std::vector<std::string> kScenes = {"default",     "shading-frequencies", "projection-ortho",
-                                          "projection-perspective", "alpha-modes", "lights",
-                                          "custom-effect", "skinning", "gimbal-lock", "slerp-path",
-                                          "instancing", "morph"};
+const std::vector<std::string> kScenes = {"default",          "shading-frequencies",
+                                          "projection-ortho", "projection-perspective",
+                                          "alpha-modes",      "lights",
+                                          "custom-effect",    "skinning",
+                                          "gimbal-lock",      "slerp-path",
+                                          "instancing",       "morph"};
 
 struct GoldenCase {
   std::string scene;
