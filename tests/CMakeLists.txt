@@ -44,7 +44,7 @@ set_tests_properties(report.clear PROPERTIES FIXTURES_SETUP report)
 add_test(NAME report.write COMMAND rtr_test_report ${CMAKE_BINARY_DIR}/test-output)
 set_tests_properties(report.write PROPERTIES FIXTURES_CLEANUP report)
 
-rtr_add_test_folder(core rtr_core)
+rtr_add_test_folder(core rtr_core rtr_oiio)
 rtr_add_test_folder(gfx rtr_gfx)
 rtr_add_test_folder(reference rtr_reference)
 rtr_add_test_folder(shader rtr_shader)

@@ -1,0 +1,310 @@
+// Texture loading and CPU mip generation through OpenImageIO 2.4 (see texture_image.h for the contract).
+// Mip levels are filtered successively (level i+1 from level i) from a float copy in linear light, so the
+// 8-bit quantisation of one level never feeds the next. OpenImageIO 2.4 has no Kaiser filter, so a
+// Kaiser-windowed sinc is supplied as a Filter2D; the others are OpenImageIO's own, at their default widths
+// (box 1, triangle 2, lanczos3 6, in destination texels, as resize() measures them).
+#include "core/texture_image.h"
+
+#include "core/image_convert.h"
+
+#include <OpenImageIO/filter.h>
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <string>
+#include <system_error>
+
+namespace rtr {
+namespace {
+
+namespace fs = std::filesystem;
+using OIIO::TypeDesc;
+
+std::string oneLine(const std::string& s) {
+  std::string out;
+  size_t start = 0;
+  while (start < s.size()) {
+    size_t end = s.find_first_of("\r\n", start);
+    if (end == std::string::npos) end = s.size();
+    if (end > start) out += (out.empty() ? "" : "; ") + s.substr(start, end - start);
+    start = end + 1;
+  }
+  return out.empty() ? std::string("unknown OpenImageIO error") : out;
+}
+
+Error loadError(const fs::path& path, const std::string& why) {
+  return makeError(path.string() + ": cannot load texture: " + why);
+}
+
+TypeDesc oiioType(TexelFormat f) {
+  switch (f) {
+  case TexelFormat::RGBA8_SRGB:
+  case TexelFormat::RGBA8_UNORM:
+    return TypeDesc::UINT8;
+  case TexelFormat::RGBA16_SFLOAT:
+    return TypeDesc::HALF;
+  case TexelFormat::RGBA32_SFLOAT:
+    break;
+  }
+  return TypeDesc::FLOAT;
+}
+
+// Expands `channels` interleaved values per pixel to RGBA: grey -> R=G=B, missing alpha -> `one`.
+template <class T>
+std::vector<T> expandToRgba(const std::vector<T>& src, size_t pixels, int channels, T one) {
+  std::vector<T> dst(pixels * 4);
+  const bool grey = channels <= 2;
+  const int alpha = channels == 2 ? 1 : channels == 4 ? 3 : -1;
+  for (size_t p = 0; p < pixels; ++p) {
+    const T* s = &src[p * size_t(channels)];
+    T* d = &dst[p * 4];
+    d[0] = s[0];
+    d[1] = grey ? s[0] : s[1];
+    d[2] = grey ? s[0] : s[2];
+    d[3] = alpha >= 0 ? s[alpha] : one;
+  }
+  return dst;
+}
+
+template <class T>
+std::vector<uint8_t> asBytes(const std::vector<T>& v) {
+  std::vector<uint8_t> out(v.size() * sizeof(T));
+  std::memcpy(out.data(), v.data(), out.size());
+  return out;
+}
+
+Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  if (!in) return loadError(path, oneLine(OIIO::geterror()));
+  const OIIO::ImageSpec spec = in->spec();
+  const int channels = spec.nchannels;
+  if (spec.deep || spec.depth > 1) return loadError(path, "not a flat 2D image");
+  if (spec.width <= 0 || spec.height <= 0) return loadError(path, "image has zero size");
+  if (channels < 1 || channels > 4)
+    return loadError(path, std::to_string(channels) + " channels (textures have 1 to 4)");
+  if (spec.width > maxDimension || spec.height > maxDimension)
+    return loadError(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                               " exceeds the maximum texture size " + std::to_string(maxDimension));
+
+  TextureImage t;
+  t.width = spec.width;
+  t.height = spec.height;
+  const size_t pixels = size_t(spec.width) * size_t(spec.height);
+  MipLevel level{spec.width, spec.height, {}};
+  // A reader may fill the missing rest of a truncated file and only record an error, so the error state
+  // is checked after reading as well as the return value.
+  if (spec.format == TypeDesc::UINT8) {
+    std::vector<uint8_t> raw(pixels * size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, TypeDesc::UINT8, raw.data()) || in->has_error())
+      return loadError(path, oneLine(in->geterror()));
+    t.format = colorSpace == ColorSpace::Srgb ? TexelFormat::RGBA8_SRGB : TexelFormat::RGBA8_UNORM;
+    level.bytes = expandToRgba<uint8_t>(raw, pixels, channels, 255);
+  } else {
+    std::vector<float> raw(pixels * size_t(channels));
+    if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, raw.data()) || in->has_error())
+      return loadError(path, oneLine(in->geterror()));
+    std::vector<float> rgba = expandToRgba<float>(raw, pixels, channels, 1.0f);
+    if (!spec.format.is_floating_point() && colorSpace == ColorSpace::Srgb)
+      for (size_t i = 0; i < rgba.size(); ++i)
+        if (i % 4 != 3) rgba[i] = srgbToLinear(rgba[i]);
+    t.format = TexelFormat::RGBA32_SFLOAT;
+    level.bytes = asBytes(rgba);
+  }
+  t.levels.push_back(std::move(level));
+  return t;
+}
+
+// Kaiser-windowed sinc: sinc(x) * I0(beta*sqrt(1-(x/r)^2)) / I0(beta) for |x| < r, x in destination texels.
+class KaiserFilter final : public OIIO::Filter2D {
+public:
+  KaiserFilter() : Filter2D(2 * kRadius, 2 * kRadius) {}
+  bool separable() const override { return true; }
+  float operator()(float x, float y) const override { return xfilt(x) * yfilt(y); }
+  float xfilt(float x) const override { return eval(x); }
+  float yfilt(float y) const override { return eval(y); }
+  OIIO::string_view name() const override { return "kaiser"; }
+
+private:
+  static constexpr float kRadius = 3.0f;
+  static constexpr double kBeta = 4.0;
+  static double besselI0(double x) { // power series; converges fast for the |x| <= beta used here
+    double sum = 1.0, term = 1.0;
+    for (int k = 1; k < 30; ++k) {
+      term *= (x / (2.0 * k)) * (x / (2.0 * k));
+      sum += term;
+    }
+    return sum;
+  }
+  static float eval(float x) {
+    const double ax = std::fabs(double(x));
+    if (ax >= kRadius) return 0.0f;
+    const double px = M_PI * ax;
+    const double sinc = ax < 1e-6 ? 1.0 : std::sin(px) / px;
+    const double t = ax / kRadius;
+    return float(sinc * besselI0(kBeta * std::sqrt(1.0 - t * t)) / besselI0(kBeta));
+  }
+};
+
+// Overlap weights of source texels [i, i+1) with destination texel d's footprint [d*s/n, (d+1)*s/n).
+struct Footprint {
+  int first = 0;
+  std::vector<float> weights; // sum to 1
+};
+std::vector<Footprint> areaFootprints(int srcSize, int dstSize) {
+  std::vector<Footprint> out(static_cast<size_t>(dstSize));
+  const double scale = double(srcSize) / double(dstSize);
+  for (int d = 0; d < dstSize; ++d) {
+    const double lo = d * scale, hi = (d + 1) * scale;
+    Footprint& f = out[size_t(d)];
+    f.first = int(std::floor(lo));
+    for (int i = f.first; i < srcSize && i < hi; ++i)
+      f.weights.push_back(float((std::min(hi, i + 1.0) - std::max(lo, double(i))) / scale));
+  }
+  return out;
+}
+
+// Exact area average (separable): rows first, then columns. Float RGBA in, float RGBA out.
+OIIO::ImageBuf areaBox(const OIIO::ImageBuf& src, int dstW, int dstH) {
+  const int sw = src.spec().width, sh = src.spec().height;
+  std::vector<float> in(size_t(sw) * size_t(sh) * 4), mid(size_t(dstW) * size_t(sh) * 4, 0.0f),
+      out(size_t(dstW) * size_t(dstH) * 4, 0.0f);
+  src.get_pixels(src.roi(), TypeDesc::FLOAT, in.data());
+  const std::vector<Footprint> fx = areaFootprints(sw, dstW), fy = areaFootprints(sh, dstH);
+  for (int y = 0; y < sh; ++y)
+    for (int x = 0; x < dstW; ++x)
+      for (size_t k = 0; k < fx[size_t(x)].weights.size(); ++k)
+        for (int c = 0; c < 4; ++c)
+          mid[(size_t(y) * dstW + x) * 4 + c] +=
+              fx[size_t(x)].weights[k] * in[(size_t(y) * sw + fx[size_t(x)].first + k) * 4 + c];
+  for (int y = 0; y < dstH; ++y)
+    for (size_t k = 0; k < fy[size_t(y)].weights.size(); ++k)
+      for (int x = 0; x < dstW; ++x)
+        for (int c = 0; c < 4; ++c)
+          out[(size_t(y) * dstW + x) * 4 + c] +=
+              fy[size_t(y)].weights[k] * mid[((fy[size_t(y)].first + k) * dstW + x) * 4 + c];
+  OIIO::ImageBuf dst(OIIO::ImageSpec(dstW, dstH, 4, TypeDesc::FLOAT));
+  dst.set_pixels(dst.roi(), TypeDesc::FLOAT, out.data());
+  return dst;
+}
+
+const char* oiioFilterName(MipFilter f) {
+  switch (f) {
+  case MipFilter::Box: // computed by areaBox; OpenImageIO's name kept for completeness
+    return "box";
+  case MipFilter::Triangle:
+    return "triangle";
+  case MipFilter::Lanczos3:
+    break;
+  case MipFilter::Kaiser:
+    return "kaiser";
+  }
+  return "lanczos3";
+}
+
+// Level bytes -> float RGBA in linear light (sRGB RGB decoded; alpha always linear).
+OIIO::ImageBuf toLinearFloat(const MipLevel& level, TexelFormat format) {
+  OIIO::ImageSpec spec(level.width, level.height, 4, oiioType(format));
+  OIIO::ImageBuf wrapped(spec, const_cast<uint8_t*>(level.bytes.data()));
+  OIIO::ImageBuf linear(OIIO::ImageSpec(level.width, level.height, 4, TypeDesc::FLOAT));
+  std::vector<float> values(size_t(level.width) * size_t(level.height) * 4);
+  wrapped.get_pixels(wrapped.roi(), TypeDesc::FLOAT, values.data());
+  if (format == TexelFormat::RGBA8_SRGB)
+    for (size_t i = 0; i < values.size(); ++i)
+      if (i % 4 != 3) values[i] = srgbToLinear(values[i]);
+  linear.set_pixels(linear.roi(), TypeDesc::FLOAT, values.data());
+  return linear;
+}
+
+// Float RGBA in linear light -> level bytes (sRGB-encoded and rounded for RGBA8_SRGB, rounded for UNORM).
+MipLevel fromLinearFloat(const OIIO::ImageBuf& linear, TexelFormat format) {
+  const OIIO::ImageSpec& spec = linear.spec();
+  MipLevel level{spec.width, spec.height, {}};
+  const size_t count = size_t(spec.width) * size_t(spec.height) * 4;
+  std::vector<float> values(count);
+  linear.get_pixels(linear.roi(), TypeDesc::FLOAT, values.data());
+  if (format == TexelFormat::RGBA8_SRGB || format == TexelFormat::RGBA8_UNORM) {
+    level.bytes.resize(count);
+    const bool srgb = format == TexelFormat::RGBA8_SRGB;
+    for (size_t i = 0; i < count; ++i)
+      level.bytes[i] =
+          quantizeUnorm8(srgb && i % 4 != 3 ? linearToSrgb(std::clamp(values[i], 0.0f, 1.0f)) : values[i]);
+    return level;
+  }
+  level.bytes.resize(count * size_t(oiioType(format).size()));
+  OIIO::ImageBuf out(OIIO::ImageSpec(spec.width, spec.height, 4, oiioType(format)), level.bytes.data());
+  out.set_pixels(out.roi(), TypeDesc::FLOAT, values.data());
+  return level;
+}
+
+} // namespace
+
+int texelBytes(TexelFormat format) {
+  return 4 * int(oiioType(format).size());
+}
+
+int mipLevelCount(int width, int height) {
+  if (width <= 0 || height <= 0) return 0;
+  int levels = 1;
+  for (int s = std::max(width, height); s > 1; s >>= 1) ++levels;
+  return levels;
+}
+
+int mipSize(int size, int level) {
+  return std::max(1, size >> level);
+}
+
+Result<TextureImage> loadTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return loadError(path, "no such file");
+  if (fs::is_directory(path, ec)) return loadError(path, "it is a directory");
+  try {
+    return readTexture(path, colorSpace, maxDimension);
+  } catch (const std::exception& e) {
+    return loadError(path, oneLine(e.what()));
+  }
+}
+
+Result<void> generateMipsCpu(TextureImage& image, MipFilter filter) {
+  if (image.levels.empty() || image.width <= 0 || image.height <= 0)
+    return makeError("generateMipsCpu: texture has no level 0");
+  const MipLevel& base = image.levels[0];
+  if (base.width != image.width || base.height != image.height ||
+      base.bytes.size() != size_t(base.width) * size_t(base.height) * size_t(texelBytes(image.format)))
+    return makeError("generateMipsCpu: level 0 bytes do not match " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height));
+  std::vector<MipLevel> levels;
+  levels.push_back(base);
+  KaiserFilter kaiser;
+  try {
+    OIIO::ImageBuf above = toLinearFloat(base, image.format);
+    const int count = mipLevelCount(image.width, image.height);
+    for (int i = 1; i < count; ++i) {
+      OIIO::ImageBuf below(
+          OIIO::ImageSpec(mipSize(image.width, i), mipSize(image.height, i), 4, TypeDesc::FLOAT));
+      bool ok = true;
+      if (filter == MipFilter::Box)
+        below = areaBox(above, mipSize(image.width, i), mipSize(image.height, i));
+      else if (filter == MipFilter::Kaiser)
+        ok = OIIO::ImageBufAlgo::resize(below, above, &kaiser);
+      else
+        ok = OIIO::ImageBufAlgo::resize(below, above, oiioFilterName(filter));
+      if (!ok)
+        return makeError("generateMipsCpu: level " + std::to_string(i) + ": " + oneLine(below.geterror()));
+      levels.push_back(fromLinearFloat(below, image.format));
+      above = std::move(below);
+    }
+  } catch (const std::exception& e) {
+    return makeError(std::string("generateMipsCpu: ") + oneLine(e.what()));
+  }
+  image.levels = std::move(levels);
+  return {};
+}
+
+} // namespace rtr
