@@ -9,6 +9,7 @@
 #include "core/image_io.h"
 
 #include "core/image_convert.h"
+#include "core/oiio_message.h"
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
@@ -48,19 +49,6 @@ const Format* findFormat(const fs::path& p) {
   return nullptr;
 }
 
-// OpenImageIO messages may span lines; errors here are one line, so lines are joined with "; ".
-std::string oneLine(const std::string& s) {
-  std::string out;
-  size_t start = 0;
-  while (start < s.size()) {
-    size_t end = s.find_first_of("\r\n", start);
-    if (end == std::string::npos) end = s.size();
-    if (end > start) out += (out.empty() ? "" : "; ") + s.substr(start, end - start);
-    start = end + 1;
-  }
-  return out.empty() ? std::string("unknown OpenImageIO error") : out;
-}
-
 Error writeError(const fs::path& path, const std::string& why) {
   return makeError(path.string() + ": cannot write: " + why);
 }
@@ -79,7 +67,7 @@ fs::path tempPathFor(const fs::path& path) {
 // Writes `image` (already converted to the stored type) to `file`; returns OpenImageIO's message on failure.
 Result<void> writeWithOiio(const fs::path& file, const Image& image) {
   auto out = OIIO::ImageOutput::create(file.string());
-  if (!out) return makeError(oneLine(OIIO::geterror()));
+  if (!out) return makeError(oiioOneLine(OIIO::geterror()));
   const bool u8 = image.type == PixelType::U8;
   const TypeDesc type = u8 ? TypeDesc::UINT8 : TypeDesc::FLOAT;
   const int channels = out->supports("alpha") ? 4 : 3;
@@ -89,14 +77,14 @@ Result<void> writeWithOiio(const fs::path& file, const Image& image) {
   // Our values are stored values, not premultiplied: without this OpenImageIO divides colour by alpha
   // when writing PNG/TIFF (and multiplies on read), which changes the bytes of any non-opaque pixel.
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (!out->open(file.string(), spec)) return makeError(oneLine(out->geterror()));
+  if (!out->open(file.string(), spec)) return makeError(oiioOneLine(out->geterror()));
   // Source pixels always have 4 channels; the x stride lets a 3-channel file skip alpha without a copy.
   const size_t texel = (u8 ? sizeof(uint8_t) : sizeof(float)) * 4;
   const void* data =
       u8 ? static_cast<const void*>(image.u8.data()) : static_cast<const void*>(image.f32.data());
   const bool wrote = out->write_image(type, data, OIIO::stride_t(texel));
   const bool closed = out->close();
-  if (!wrote || !closed) return makeError(oneLine(out->geterror()));
+  if (!wrote || !closed) return makeError(oiioOneLine(out->geterror()));
   return {};
 }
 
@@ -177,7 +165,7 @@ Result<Image> readWithOiio(const fs::path& path) {
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // keep the file's values; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) return readError(path, oneLine(OIIO::geterror()));
+  if (!in) return readError(path, oiioOneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   const int channels = spec.nchannels;
   if (spec.deep) return readError(path, "deep images are not supported");
@@ -198,14 +186,14 @@ Result<Image> readWithOiio(const fs::path& path) {
   if (spec.format == TypeDesc::UINT8) {
     std::vector<uint8_t> raw(values);
     if (!in->read_image(0, 0, 0, channels, TypeDesc::UINT8, raw.data()) || in->has_error())
-      return readError(path, oneLine(in->geterror()));
+      return readError(path, oiioOneLine(in->geterror()));
     Image im = Image::makeU8(spec.width, spec.height, /*srgbEncoded=*/!linearFile);
     expandToRgba<uint8_t>(raw, channels, alpha, 255, im.u8);
     return im;
   }
   std::vector<float> raw(values);
   if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, raw.data()) || in->has_error())
-    return readError(path, oneLine(in->geterror()));
+    return readError(path, oiioOneLine(in->geterror()));
   Image im = Image::makeF32(spec.width, spec.height);
   expandToRgba<float>(raw, channels, alpha, 1.0f, im.f32);
   // F32 images hold linear values: deeper integer files (16-bit PNG/TIFF) that OpenImageIO reports as

@@ -6,6 +6,7 @@
 #include "core/texture_image.h"
 
 #include "core/image_convert.h"
+#include "core/oiio_message.h"
 
 #include <OpenImageIO/filter.h>
 #include <OpenImageIO/imagebuf.h>
@@ -24,18 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using OIIO::TypeDesc;
-
-std::string oneLine(const std::string& s) {
-  std::string out;
-  size_t start = 0;
-  while (start < s.size()) {
-    size_t end = s.find_first_of("\r\n", start);
-    if (end == std::string::npos) end = s.size();
-    if (end > start) out += (out.empty() ? "" : "; ") + s.substr(start, end - start);
-    start = end + 1;
-  }
-  return out.empty() ? std::string("unknown OpenImageIO error") : out;
-}
 
 Error loadError(const fs::path& path, const std::string& why) {
   return makeError(path.string() + ": cannot load texture: " + why);
@@ -82,7 +71,7 @@ Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, in
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) return loadError(path, oneLine(OIIO::geterror()));
+  if (!in) return loadError(path, oiioOneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec = in->spec();
   const int channels = spec.nchannels;
   if (spec.deep || spec.depth > 1) return loadError(path, "not a flat 2D image");
@@ -103,13 +92,13 @@ Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, in
   if (spec.format == TypeDesc::UINT8) {
     std::vector<uint8_t> raw(pixels * size_t(channels));
     if (!in->read_image(0, 0, 0, channels, TypeDesc::UINT8, raw.data()) || in->has_error())
-      return loadError(path, oneLine(in->geterror()));
+      return loadError(path, oiioOneLine(in->geterror()));
     t.format = colorSpace == ColorSpace::Srgb ? TexelFormat::RGBA8_SRGB : TexelFormat::RGBA8_UNORM;
     level.bytes = expandToRgba<uint8_t>(raw, pixels, channels, 255);
   } else {
     std::vector<float> raw(pixels * size_t(channels));
     if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, raw.data()) || in->has_error())
-      return loadError(path, oneLine(in->geterror()));
+      return loadError(path, oiioOneLine(in->geterror()));
     std::vector<float> rgba = expandToRgba<float>(raw, pixels, channels, 1.0f);
     if (!spec.format.is_floating_point() && colorSpace == ColorSpace::Srgb)
       for (size_t i = 0; i < rgba.size(); ++i)
@@ -267,7 +256,7 @@ Result<TextureImage> loadTexture(const fs::path& path, ColorSpace colorSpace, in
   try {
     return readTexture(path, colorSpace, maxDimension);
   } catch (const std::exception& e) {
-    return loadError(path, oneLine(e.what()));
+    return loadError(path, oiioOneLine(e.what()));
   }
 }
 
@@ -296,12 +285,13 @@ Result<void> generateMipsCpu(TextureImage& image, MipFilter filter) {
       else
         ok = OIIO::ImageBufAlgo::resize(below, above, oiioFilterName(filter));
       if (!ok)
-        return makeError("generateMipsCpu: level " + std::to_string(i) + ": " + oneLine(below.geterror()));
+        return makeError("generateMipsCpu: level " + std::to_string(i) + ": " +
+                         oiioOneLine(below.geterror()));
       levels.push_back(fromLinearFloat(below, image.format));
       above = std::move(below);
     }
   } catch (const std::exception& e) {
-    return makeError(std::string("generateMipsCpu: ") + oneLine(e.what()));
+    return makeError(std::string("generateMipsCpu: ") + oiioOneLine(e.what()));
   }
   image.levels = std::move(levels);
   return {};
