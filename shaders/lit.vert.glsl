@@ -12,10 +12,12 @@
 layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
+layout(location = 3) in vec2 inUV0;
 
 layout(location = 0) out vec3 vWorldPosition; // Phong, flat (the geometry shader needs positions)
 layout(location = 1) out vec3 vNormal;        // Phong, flat
 layout(location = 2) out vec4 vColor;         // Gouraud: the shaded colour; Phong/flat: the vertex colour
+layout(location = 3) out vec4 vUV;            // textured variants: uv0, uv1 (parameter space, note §6.1)
 
 void main() {
   // Morph targets, then vertex blending (note §4.5, §4.4), then the model transform (unskinned variants);
@@ -30,8 +32,11 @@ void main() {
     vColor = kUnlit ? material.baseColor * vertexColor
                     : vec4(shadeAllLights(world.xyz, normalize(n), vertexColor.rgb), material.baseColor.a * vertexColor.a);
   } else {
-    vWorldPosition = world.xyz;
     vNormal = n;
     if (kVertexColor) vColor = inColor;
   }
+  // Projector functions and normal mapping need the position per pixel, so textured Gouraud draws pass it.
+  if (kShadingFrequency != 1 || kTextures != 0) vWorldPosition = world.xyz;
+  // One UV set (TEXCOORD_1 is not streamed yet; kUvSets == 2 reads uv0 twice, see docs/gltf.md).
+  if (kTextures != 0) vUV = vec4(inUV0, inUV0);
 }

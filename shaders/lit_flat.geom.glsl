@@ -12,10 +12,12 @@ layout(triangle_strip, max_vertices = 3) out;
 layout(location = 0) in vec3 vWorldPosition[];
 layout(location = 1) in vec3 vNormal[];
 layout(location = 2) in vec4 vColor[];
+layout(location = 3) in vec4 vUV[];
 
 layout(location = 0) out vec3 gWorldPosition; // the pixel shader reads only gColor in flat mode; these
 layout(location = 1) out vec3 gNormal;        // keep the stage interface complete
 layout(location = 2) out vec4 gColor;
+layout(location = 3) out vec4 gUV; // textured variants: the texture modulates the flat colour per pixel
 
 void main() {
   vec3 p0 = vWorldPosition[0], p1 = vWorldPosition[1], p2 = vWorldPosition[2];
@@ -32,6 +34,7 @@ void main() {
     gWorldPosition = vWorldPosition[i];
     gNormal = faceNormal;
     gColor = shaded;
+    if (kTextures != 0) gUV = vUV[i];
     gl_Position = gl_in[i].gl_Position;
     EmitVertex();
   }

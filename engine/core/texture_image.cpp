@@ -8,6 +8,7 @@
 #include "core/image_convert.h"
 #include "core/oiio_message.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/filter.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -26,8 +27,11 @@ namespace {
 namespace fs = std::filesystem;
 using OIIO::TypeDesc;
 
+Error loadError(const std::string& name, const std::string& why) {
+  return makeError(name + ": cannot load texture: " + why);
+}
 Error loadError(const fs::path& path, const std::string& why) {
-  return makeError(path.string() + ": cannot load texture: " + why);
+  return loadError(path.string(), why);
 }
 
 TypeDesc oiioType(TexelFormat f) {
@@ -67,19 +71,17 @@ std::vector<uint8_t> asBytes(const std::vector<T>& v) {
   return out;
 }
 
-Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
-  auto in = OIIO::ImageInput::open(path.string(), &config);
-  if (!in) return loadError(path, oiioOneLine(OIIO::geterror()));
-  const OIIO::ImageSpec spec = in->spec();
+// Reads the opened image `in` ("name" starts every error) into a one-level TextureImage.
+Result<TextureImage> readOpened(OIIO::ImageInput& in, const std::string& name, ColorSpace colorSpace,
+                                int maxDimension) {
+  const OIIO::ImageSpec spec = in.spec();
   const int channels = spec.nchannels;
-  if (spec.deep || spec.depth > 1) return loadError(path, "not a flat 2D image");
-  if (spec.width <= 0 || spec.height <= 0) return loadError(path, "image has zero size");
+  if (spec.deep || spec.depth > 1) return loadError(name, "not a flat 2D image");
+  if (spec.width <= 0 || spec.height <= 0) return loadError(name, "image has zero size");
   if (channels < 1 || channels > 4)
-    return loadError(path, std::to_string(channels) + " channels (textures have 1 to 4)");
+    return loadError(name, std::to_string(channels) + " channels (textures have 1 to 4)");
   if (spec.width > maxDimension || spec.height > maxDimension)
-    return loadError(path, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+    return loadError(name, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                                " exceeds the maximum texture size " + std::to_string(maxDimension));
 
   TextureImage t;
@@ -91,14 +93,14 @@ Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, in
   // is checked after reading as well as the return value.
   if (spec.format == TypeDesc::UINT8) {
     std::vector<uint8_t> raw(pixels * size_t(channels));
-    if (!in->read_image(0, 0, 0, channels, TypeDesc::UINT8, raw.data()) || in->has_error())
-      return loadError(path, oiioOneLine(in->geterror()));
+    if (!in.read_image(0, 0, 0, channels, TypeDesc::UINT8, raw.data()) || in.has_error())
+      return loadError(name, oiioOneLine(in.geterror()));
     t.format = colorSpace == ColorSpace::Srgb ? TexelFormat::RGBA8_SRGB : TexelFormat::RGBA8_UNORM;
     level.bytes = expandToRgba<uint8_t>(raw, pixels, channels, 255);
   } else {
     std::vector<float> raw(pixels * size_t(channels));
-    if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, raw.data()) || in->has_error())
-      return loadError(path, oiioOneLine(in->geterror()));
+    if (!in.read_image(0, 0, 0, channels, TypeDesc::FLOAT, raw.data()) || in.has_error())
+      return loadError(name, oiioOneLine(in.geterror()));
     std::vector<float> rgba = expandToRgba<float>(raw, pixels, channels, 1.0f);
     if (!spec.format.is_floating_point() && colorSpace == ColorSpace::Srgb)
       for (size_t i = 0; i < rgba.size(); ++i)
@@ -108,6 +110,50 @@ Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, in
   }
   t.levels.push_back(std::move(level));
   return t;
+}
+
+Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  if (!in) return loadError(path, oiioOneLine(OIIO::geterror()));
+  return readOpened(*in, path.string(), colorSpace, maxDimension);
+}
+
+// A file name whose extension selects OpenImageIO's reader for `bytes` (their signature), or "" when the
+// bytes have none that is known here.
+std::string formatHint(const uint8_t* b, size_t n) {
+  auto starts = [&](std::initializer_list<uint8_t> sig) {
+    return n >= sig.size() && std::equal(sig.begin(), sig.end(), b);
+  };
+  if (starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'})) return "memory.png";
+  if (starts({0xFF, 0xD8, 0xFF})) return "memory.jpg";
+  if (starts({0x76, 0x2F, 0x31, 0x01})) return "memory.exr";
+  if (starts({'#', '?'})) return "memory.hdr";
+  if (starts({'B', 'M'})) return "memory.bmp";
+  if (starts({'G', 'I', 'F', '8'})) return "memory.gif";
+  if (starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42})) return "memory.tif";
+  return "";
+}
+
+Result<TextureImage> readMemory(const uint8_t* bytes, size_t size, const std::string& name,
+                                ColorSpace colorSpace, int maxDimension) {
+  OIIO::Filesystem::IOMemReader proxy(bytes, size);
+  void* proxyPointer = &proxy;
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxyPointer);
+  std::string hint = formatHint(bytes, size);
+  if (hint.empty()) hint = "memory" + fs::path(name).extension().string();
+  auto in = OIIO::ImageInput::open(hint, &config, &proxy);
+  if (!in) {
+    if (hint == "memory") // OpenImageIO would say that a file named "memory" does not exist
+      return loadError(name, "unknown image format (no PNG, JPEG, OpenEXR, HDR, BMP, GIF or TIFF signature)");
+    std::string why = oiioOneLine(OIIO::geterror());
+    for (size_t at; (at = why.find(hint)) != std::string::npos;) why.replace(at, hint.size(), "the image");
+    return loadError(name, why);
+  }
+  return readOpened(*in, name, colorSpace, maxDimension);
 }
 
 // Kaiser-windowed sinc: sinc(x) * I0(beta*sqrt(1-(x/r)^2)) / I0(beta) for |x| < r, x in destination texels.
@@ -232,6 +278,30 @@ MipLevel fromLinearFloat(const OIIO::ImageBuf& linear, TexelFormat format) {
   return level;
 }
 
+// Levels 1..count-1 of one layer, each filtered from the one above in linear light.
+Result<std::vector<MipLevel>> layerChain(const MipLevel& base, TexelFormat format, int count,
+                                         MipFilter filter) {
+  std::vector<MipLevel> out;
+  KaiserFilter kaiser;
+  OIIO::ImageBuf above = toLinearFloat(base, format);
+  for (int i = 1; i < count; ++i) {
+    const int w = mipSize(base.width, i), h = mipSize(base.height, i);
+    OIIO::ImageBuf below(OIIO::ImageSpec(w, h, 4, TypeDesc::FLOAT));
+    bool ok = true;
+    if (filter == MipFilter::Box)
+      below = areaBox(above, w, h);
+    else if (filter == MipFilter::Kaiser)
+      ok = OIIO::ImageBufAlgo::resize(below, above, &kaiser);
+    else
+      ok = OIIO::ImageBufAlgo::resize(below, above, oiioFilterName(filter));
+    if (!ok)
+      return makeError("generateMipsCpu: level " + std::to_string(i) + ": " + oiioOneLine(below.geterror()));
+    out.push_back(fromLinearFloat(below, format));
+    above = std::move(below);
+  }
+  return out;
+}
+
 } // namespace
 
 int texelBytes(TexelFormat format) {
@@ -260,41 +330,65 @@ Result<TextureImage> loadTexture(const fs::path& path, ColorSpace colorSpace, in
   }
 }
 
+Result<TextureImage> loadTextureFromMemory(const uint8_t* bytes, size_t size, const std::string& displayName,
+                                           ColorSpace colorSpace, int maxDimension) {
+  if (bytes == nullptr || size == 0) return loadError(displayName, "no image data (0 bytes)");
+  try {
+    return readMemory(bytes, size, displayName, colorSpace, maxDimension);
+  } catch (const std::exception& e) {
+    return loadError(displayName, oiioOneLine(e.what()));
+  }
+}
+
 Result<void> generateMipsCpu(TextureImage& image, MipFilter filter) {
-  if (image.levels.empty() || image.width <= 0 || image.height <= 0)
+  if (image.levels.empty() || image.width <= 0 || image.height <= 0 || image.layers < 1)
     return makeError("generateMipsCpu: texture has no level 0");
   const MipLevel& base = image.levels[0];
+  const size_t layerBytes = size_t(base.width) * size_t(base.height) * size_t(texelBytes(image.format));
   if (base.width != image.width || base.height != image.height ||
-      base.bytes.size() != size_t(base.width) * size_t(base.height) * size_t(texelBytes(image.format)))
+      base.bytes.size() != layerBytes * size_t(image.layers))
     return makeError("generateMipsCpu: level 0 bytes do not match " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height));
-  std::vector<MipLevel> levels;
-  levels.push_back(base);
-  KaiserFilter kaiser;
+                     std::to_string(image.height) + " x " + std::to_string(image.layers) + " layers");
+  const int count = mipLevelCount(image.width, image.height);
+  std::vector<MipLevel> levels(static_cast<size_t>(count));
+  levels[0] = base;
+  for (int i = 1; i < count; ++i) levels[size_t(i)] = {mipSize(image.width, i), mipSize(image.height, i), {}};
   try {
-    OIIO::ImageBuf above = toLinearFloat(base, image.format);
-    const int count = mipLevelCount(image.width, image.height);
-    for (int i = 1; i < count; ++i) {
-      OIIO::ImageBuf below(
-          OIIO::ImageSpec(mipSize(image.width, i), mipSize(image.height, i), 4, TypeDesc::FLOAT));
-      bool ok = true;
-      if (filter == MipFilter::Box)
-        below = areaBox(above, mipSize(image.width, i), mipSize(image.height, i));
-      else if (filter == MipFilter::Kaiser)
-        ok = OIIO::ImageBufAlgo::resize(below, above, &kaiser);
-      else
-        ok = OIIO::ImageBufAlgo::resize(below, above, oiioFilterName(filter));
-      if (!ok)
-        return makeError("generateMipsCpu: level " + std::to_string(i) + ": " +
-                         oiioOneLine(below.geterror()));
-      levels.push_back(fromLinearFloat(below, image.format));
-      above = std::move(below);
+    for (int layer = 0; layer < image.layers; ++layer) {
+      const auto first = base.bytes.begin() + std::ptrdiff_t(layerBytes * size_t(layer));
+      MipLevel one{base.width, base.height, std::vector<uint8_t>(first, first + std::ptrdiff_t(layerBytes))};
+      auto chain = layerChain(one, image.format, count, filter);
+      RTR_TRY(chain);
+      for (int i = 1; i < count; ++i) {
+        std::vector<uint8_t>& dst = levels[size_t(i)].bytes;
+        dst.insert(dst.end(), (*chain)[size_t(i - 1)].bytes.begin(), (*chain)[size_t(i - 1)].bytes.end());
+      }
     }
   } catch (const std::exception& e) {
     return makeError(std::string("generateMipsCpu: ") + oiioOneLine(e.what()));
   }
   image.levels = std::move(levels);
   return {};
+}
+
+std::vector<float> decodeLinear(const TextureImage& image, int level, int layer) {
+  if (level < 0 || size_t(level) >= image.levels.size() || layer < 0 || layer >= image.layers) return {};
+  const MipLevel& l = image.levels[size_t(level)];
+  const size_t layerBytes = size_t(l.width) * size_t(l.height) * size_t(texelBytes(image.format));
+  if (l.width <= 0 || l.height <= 0 || l.bytes.size() != layerBytes * size_t(image.layers)) return {};
+  const auto first = l.bytes.begin() + std::ptrdiff_t(layerBytes * size_t(layer));
+  const MipLevel one{l.width, l.height, std::vector<uint8_t>(first, first + std::ptrdiff_t(layerBytes))};
+  const OIIO::ImageBuf linear = toLinearFloat(one, image.format);
+  std::vector<float> out(size_t(l.width) * size_t(l.height) * 4);
+  linear.get_pixels(linear.roi(), TypeDesc::FLOAT, out.data());
+  return out;
+}
+
+std::vector<uint8_t> encodeLinear(const std::vector<float>& rgba, int width, int height, TexelFormat format) {
+  if (width <= 0 || height <= 0 || rgba.size() != size_t(width) * size_t(height) * 4) return {};
+  OIIO::ImageBuf linear(OIIO::ImageSpec(width, height, 4, TypeDesc::FLOAT));
+  linear.set_pixels(linear.roi(), TypeDesc::FLOAT, rgba.data());
+  return fromLinearFloat(linear, format).bytes;
 }
 
 } // namespace rtr

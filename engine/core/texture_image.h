@@ -12,11 +12,16 @@
 // down to 1x1 for any size. Each level is filtered from the one above (OpenImageIO's resize for Triangle,
 // Lanczos3 and Kaiser; an exact area average for Box), in linear light for sRGB images (decode with the
 // exact sRGB curve, filter, encode), without premultiplying alpha (the same as vkCmdBlitImage).
-// Limits: 2D only here (no cube maps or arrays yet); alpha is treated as straight, not premultiplied.
+// Array layers (cube faces, 2D array layers, core/cube_map.h): each layer is filtered on its own, exactly as
+// a 2D image; cube faces too, so a cube's mip levels are not seamless (no filtering across face edges; the
+// sampler's seamless cube filtering still joins the faces at sampling time).
+// Limits: alpha is treated as straight, not premultiplied.
 #include "core/result.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace rtr {
@@ -43,13 +48,17 @@ enum class MipFilter : uint8_t { Box, Triangle, Lanczos3, Kaiser };
 struct MipLevel {
   int width = 0;
   int height = 0;
-  std::vector<uint8_t> bytes; // width*height*texelBytes(format), rows top to bottom, no row padding
+  std::vector<uint8_t> bytes; // width*height*layers*texelBytes(format), rows top to bottom, no row padding
 };
 
 struct TextureImage {
   int width = 0;  // of level 0
   int height = 0; // of level 0
   TexelFormat format = TexelFormat::RGBA8_SRGB;
+  // Array layers: 1 for a 2D texture, 6 for a cube map (faces +X, -X, +Y, -Y, +Z, -Z as Vulkan orders
+  // them), n for a 2D array. Each level's bytes hold its layers one after another (layer-major).
+  int layers = 1;
+  bool cube = false;            // the layers are the six faces of a cube map (layers == 6)
   std::vector<MipLevel> levels; // levels[0] is the full image
 };
 
@@ -64,8 +73,25 @@ int mipSize(int size, int level);
 Result<TextureImage> loadTexture(const std::filesystem::path& path, ColorSpace colorSpace,
                                  int maxDimension = 16384);
 
-// Replaces levels 1.. with the full chain filtered down from level 0 (see the file comment).
-// Fails (image unchanged) when level 0 is missing or its byte count does not match its size.
+// Decodes an encoded image held in memory (a glTF data: URI or buffer view, ...) by the same rules as
+// loadTexture, through OpenImageIO's IOMemReader proxy (no file is written). Errors are one line starting
+// with `displayName` ("name: cannot load texture: why"). The format is recognised from the bytes' signature
+// (PNG, JPEG, OpenEXR, Radiance HDR, BMP, GIF, TIFF); bytes without one (TGA) are tried by displayName's
+// extension, then by every OpenImageIO reader that reads from memory.
+Result<TextureImage> loadTextureFromMemory(const uint8_t* bytes, size_t size, const std::string& displayName,
+                                           ColorSpace colorSpace, int maxDimension = 16384);
+
+// Replaces levels 1.. with the full chain filtered down from level 0 (see the file comment), every layer
+// on its own. Fails (image unchanged) when level 0 is missing or its byte count does not match
+// width x height x layers.
 Result<void> generateMipsCpu(TextureImage& image, MipFilter filter);
+
+// One layer of one level in linear light: float RGBA, row-major (sRGB RGB decoded with the exact curve;
+// UNORM bytes / 255; float formats as stored). Empty when level/layer are out of range or the bytes do not
+// match the size. For code that filters or resamples texels (cube_map.cpp).
+std::vector<float> decodeLinear(const TextureImage& image, int level, int layer);
+// Linear float RGBA (width*height*4 values) -> the bytes of one layer in `format` (sRGB-encoded and rounded
+// for RGBA8_SRGB, clamped and rounded for UNORM, converted for the float formats).
+std::vector<uint8_t> encodeLinear(const std::vector<float>& rgba, int width, int height, TexelFormat format);
 
 } // namespace rtr

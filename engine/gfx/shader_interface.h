@@ -55,6 +55,28 @@ static_assert(sizeof(GpuMaterial) == 96 && offsetof(GpuMaterial, draw) == 80);
 inline constexpr uint32_t kSkinningBinding = 2, kMorphDeltasBinding = 3, kMorphWeightsBinding = 4;
 inline constexpr uint32_t kLbsVec4PerJoint = 3, kDqsVec4PerJoint = 2, kVec4PerMorphDelta = 2;
 
+// Set 1, one descriptor set per material (note §6): bindings 0..4 the combined image samplers of the
+// texture slots (sampler2D, scene::TextureSlotId order; an unbound slot holds a 1x1 white texture),
+// binding 5 a samplerCube (the base colour texture when it is a cube map), binding 6 the TextureBlock.
+inline constexpr uint32_t kTextureSet = 1, kTextureSlotCount = 5, kCubeTextureBinding = 5,
+                          kTextureBlockBinding = 6;
+
+// The corresponder function of one slot (std140): uv' = (dot(row0.xyz, (u, v, 1)), dot(row1.xyz, (u, v, 1))),
+// the top two rows of the slot's 3x3 texture matrix. row0.w: the UV set (0 or 1); row1.w: the slot's scale
+// (normal scale, occlusion strength).
+struct GpuTextureSlot {
+  glm::vec4 row0{1.0f, 0.0f, 0.0f, 0.0f};
+  glm::vec4 row1{0.0f, 1.0f, 0.0f, 1.0f};
+};
+static_assert(sizeof(GpuTextureSlot) == 32);
+
+struct GpuTextureBlock {
+  GpuTextureSlot slot[kTextureSlotCount];
+  glm::mat4 projector{1.0f}; // world -> projector space (projector functions, §6.1)
+  glm::vec4 size{0.0f};      // xy: base colour level-0 size in texels, zw: 1 / size (bicubic, SAT)
+};
+static_assert(sizeof(GpuTextureBlock) == 240 && offsetof(GpuTextureBlock, projector) == 160);
+
 // The specialization constants of the engine interface, constant_id = field index: static flow control
 // (note §3.2), so each combination is its own pipeline. Plain int32 values.
 struct ShaderVariant {
@@ -69,9 +91,13 @@ struct ShaderVariant {
   int32_t alphaBlend = 0;       // alpha mode "blend": alpha is written (else 1)
   int32_t skinning = 0;         // vertex blending (note §4.4): 0 none, 1 linear blend, 2 dual quaternion
   int32_t morphTargets = 0;     // morph targets (§4.5) of the mesh: 0 none, else their count (loop unrolled)
+  int32_t textures = 0;         // bit i: texture slot i (scene::TextureSlotId) is bound and sampled (§6)
+  int32_t projector = 0;        // scene::Projector of the base colour texture (§6.1): 0 uv, 1 planar, ...
+  int32_t textureFilter = 0;    // scene::TextureFilter of the base colour texture: 0 sampler only, ...
+  int32_t uvSets = 1;           // 2: some slot reads TEXCOORD_1 (the vertex stage passes both sets)
   bool operator==(const ShaderVariant&) const = default;
 };
-inline constexpr int kShaderVariantConstants = 11;
+inline constexpr int kShaderVariantConstants = 15;
 static_assert(sizeof(ShaderVariant) == kShaderVariantConstants * sizeof(int32_t));
 
 } // namespace rtr::gfx

@@ -4,6 +4,7 @@
 
 #include "gfx/shading.h"
 #include "gfx/skinning.h"
+#include "reference/lit_texturing.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -15,15 +16,18 @@ using glm::vec3;
 using glm::vec4;
 
 // shadeAllLights() of shaders/lib/interface.glsl:
-//   L_o = emissive + K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
-vec3 shadeAllLights(const LitBindings& b, vec3 P, vec3 n, vec3 vertexColor) {
+//   L_o = emissive + o K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
+vec3 shadeAllLights(const LitBindings& b, vec3 P, vec3 n, vec3 diffuseScale, float occlusion, vec3 emissive) {
   const vec3 v = shading::viewVector(vec4(vec3(b.frame->eye), b.variant.orthographic ? 0.0f : 1.0f), P);
-  const vec3 Kd = vec3(b.material.Kd) * vertexColor;
-  vec3 Lo = vec3(b.material.emissive) + vec3(b.material.Ka) * vertexColor;
+  const vec3 Kd = vec3(b.material.Kd) * diffuseScale;
+  vec3 Lo = emissive + occlusion * vec3(b.material.Ka) * diffuseScale;
   for (int k = 0; k < b.variant.lightCount; ++k)
     Lo += shading::blinnPhongDirectional(n, v, vec3(b.lights[k].toLight), vec3(b.lights[k].irradiance), Kd,
                                          vec3(b.material.Ks), b.material.Ks.w);
   return Lo;
+}
+vec3 shadeAllLights(const LitBindings& b, vec3 P, vec3 n, vec3 diffuseScale) {
+  return shadeAllLights(b, P, n, diffuseScale, 1.0f, vec3(b.material.emissive));
 }
 
 void put(std::array<float, kMaxVaryings>& out, int slot, vec3 v) {
@@ -87,9 +91,9 @@ DeformedVertex skin(const LitBindings& b, uint32_t vertexIndex, DeformedVertex v
 
 } // namespace
 
-VaryingLayout litVaryings() {
+VaryingLayout litVaryings(const gfx::ShaderVariant& variant) {
   VaryingLayout l;
-  l.count = kLitVaryingCount;
+  l.count = variant.textures != 0 ? kLitTexturedVaryingCount : kLitVaryingCount;
   for (auto& m : l.mode) m = Interpolation::Perspective;
   return l;
 }
@@ -115,10 +119,12 @@ void LitVertexStage::run(uint32_t vertexIndex, uint32_t instanceIndex, ClipVerte
                                   b_.material.baseColor.a * vertexColor.a);
     put(out.varyings, kLitColor, color);
   } else {
-    put(out.varyings, kLitWorldPosition, vec3(world));
     put(out.varyings, kLitNormal, n);
     put(out.varyings, kLitColor, b_.variant.vertexColor ? in.color : vec4(0.0f));
   }
+  if (b_.variant.shadingFrequency != 1 || b_.variant.textures != 0)
+    put(out.varyings, kLitWorldPosition, vec3(world));
+  if (b_.variant.textures != 0) put(out.varyings, kLitUV, vec4(in.uv0, in.uv0));
 }
 
 // shaders/lit_flat.geom.glsl
@@ -154,20 +160,31 @@ void LitFlatGeometryStage::run(const std::array<ClipVertex, 3>& in,
 // shaders/lit.frag.glsl
 void LitFragmentStage::run(const FragmentQuad& quad, FragmentQuadOutput& out) const {
   const gfx::ShaderVariant& k = b_.variant;
+  std::array<vec3, 4> normal{};
+  if (k.shadingFrequency == 2 && !k.unlit)
+    for (int i = 0; i < 4; ++i) { // helper pixels too: normal mapping differentiates across the quad
+      normal[i] = glm::normalize(get3(quad.varyings[i], kLitNormal));
+      if (k.doubleSided && !quad.frontFacing) normal[i] = -normal[i]; // single-sided back faces are culled
+    }
+  QuadTexels texels;
+  if (k.textures != 0) sampleQuadTextures(b_, quad, normal, texels);
   for (int i = 0; i < 4; ++i) {
-    if (!(quad.liveMask >> i & 1)) continue; // helper pixel: no derivatives are taken, nothing to compute
+    if (!(quad.liveMask >> i & 1)) continue; // helper pixel: its outputs are discarded
     const auto& in = quad.varyings[i];
+    const vec4 texel = k.textures != 0 ? texels.base[i] : vec4(1.0f);
     vec4 color;
     if (k.shadingFrequency != 2) {
-      color = get4(in, kLitColor); // already shaded per vertex or per primitive
+      color = get4(in, kLitColor) * texel; // already shaded per vertex or per primitive
     } else {
-      const vec4 vertexColor = k.vertexColor ? get4(in, kLitColor) : vec4(1.0f);
+      const vec4 vertexColor = (k.vertexColor ? get4(in, kLitColor) : vec4(1.0f)) * texel;
       if (k.unlit) {
         color = b_.material.baseColor * vertexColor;
+      } else if (k.textures != 0) {
+        color = vec4(shadeAllLights(b_, get3(in, kLitWorldPosition), texels.normal[i], vec3(vertexColor),
+                                    texels.occlusion[i], texels.emissive[i]),
+                     b_.material.baseColor.a * vertexColor.a);
       } else {
-        vec3 n = glm::normalize(get3(in, kLitNormal));
-        if (k.doubleSided && !quad.frontFacing) n = -n;
-        color = vec4(shadeAllLights(b_, get3(in, kLitWorldPosition), n, vec3(vertexColor)),
+        color = vec4(shadeAllLights(b_, get3(in, kLitWorldPosition), normal[i], vec3(vertexColor)),
                      b_.material.baseColor.a * vertexColor.a);
       }
     }

@@ -10,13 +10,21 @@
 // Varyings (perspective-correct, as the GLSL declares them): world position (3), normal (3), colour (4).
 // Limits: float32 throughout like the GPU, but the order of operations (and fused multiply-adds) may differ
 // from the SPIR-V that lavapipe compiles, so results agree to rounding, not bit for bit.
+#include "gfx/sampler_desc.h"
 #include "gfx/shader_interface.h"
 #include "gfx/vertex.h"
 #include "reference/pipeline.h"
+#include "reference/texture.h"
 
 #include <span>
 
 namespace rtr::ref {
+
+// One combined image sampler of set 1: the texture (never null while its slot is sampled) and the sampler.
+struct BoundTexture {
+  const Texture* texture = nullptr;
+  gfx::SamplerDesc sampler;
+};
 
 // Everything the lit shaders read besides the vertex index: the bound vertex and instance streams,
 // the uniform blocks, the push-constant material, and the specialization constants.
@@ -32,11 +40,15 @@ struct LitBindings {
   std::span<const float> morphWeights;
   gfx::GpuMaterial material{};
   gfx::ShaderVariant variant;
+  // Set 1 (texturing, note §6): bindings 0..4 the 2D slots, 5 the cube map; read when variant.textures != 0.
+  std::array<BoundTexture, gfx::kTextureSlotCount + 1> textures{};
+  const gfx::GpuTextureBlock* textureBlock = nullptr;
 };
 
-// Varying slots (float offsets into ClipVertex::varyings).
-inline constexpr int kLitWorldPosition = 0, kLitNormal = 3, kLitColor = 6, kLitVaryingCount = 10;
-VaryingLayout litVaryings();
+// Varying slots (float offsets into ClipVertex::varyings). Textured variants add the two UV sets.
+inline constexpr int kLitWorldPosition = 0, kLitNormal = 3, kLitColor = 6, kLitUV = 10, kLitVaryingCount = 10,
+                     kLitTexturedVaryingCount = 14;
+VaryingLayout litVaryings(const gfx::ShaderVariant& variant);
 
 class LitVertexStage final : public VertexStage {
 public:

@@ -10,6 +10,7 @@
 #include "reference/lit_shaders.h"
 #include "reference/pipeline.h"
 #include "reference/raster.h"
+#include "reference/texture.h"
 #include "render/effect_library.h"
 #include "render/frame_plan.h"
 
@@ -22,10 +23,40 @@ bool builtinEffect(const std::string& effect) {
   return effect == "lit" || effect == "lit-flat";
 }
 
+// The textures a frame samples: the scene's, decoded for the reference sampler (with the box-filtered
+// chain where the Vulkan backend would blit one, see scene::MipSource), and the white textures unbound
+// slots hold (as on Vulkan).
+struct FrameTextures {
+  std::vector<ref::Texture> scene;
+  const ref::Texture* white2D = nullptr;
+  const ref::Texture* whiteCube = nullptr;
+};
+
+Result<std::vector<ref::Texture>> decodeTextures(const scene::Scene& scene) {
+  std::vector<ref::Texture> out;
+  for (const scene::Texture& t : scene.textures) {
+    Result<ref::Texture> decoded = makeError("");
+    if (t.mips == scene::MipSource::Gpu) {
+      TextureImage chain = t.image;
+      chain.levels.resize(1);
+      auto mips = generateMipsCpu(chain, MipFilter::Box);
+      if (!mips) return makeError("texture '" + t.name + "': " + mips.error().message);
+      decoded = ref::Texture::build(chain);
+    } else {
+      decoded = ref::Texture::build(t.image);
+    }
+    if (!decoded) return makeError("texture '" + t.name + "': " + decoded.error().message);
+    out.push_back(std::move(*decoded));
+  }
+  return out;
+}
+
 class CpuFrame final : public RecordedFrame {
 public:
-  CpuFrame(ref::Device& device, const scene::Scene& scene, FramePlan plan, ref::Framebuffer fb)
-      : device_(device), scene_(scene), plan_(std::move(plan)), fb_(std::move(fb)) {}
+  CpuFrame(ref::Device& device, const scene::Scene& scene, FramePlan plan, ref::Framebuffer fb,
+           FrameTextures textures)
+      : device_(device), scene_(scene), plan_(std::move(plan)), fb_(std::move(fb)),
+        textures_(std::move(textures)) {}
 
   Result<void> submit() override {
     fb_.clearColor(0, plan_.clear);
@@ -54,6 +85,15 @@ private:
     b.morphWeights = plan_.morphWeights;
     b.material = d.material;
     b.variant = d.variant;
+    const TextureSet& set = plan_.textureSets[size_t(d.textureSet)];
+    b.textureBlock = &set.block;
+    for (int t = 0; t < kTextureBindings; ++t) {
+      const int index = set.texture[size_t(t)];
+      b.textures[size_t(t)] = {index >= 0                           ? &textures_.scene[size_t(index)]
+                               : t == int(gfx::kCubeTextureBinding) ? textures_.whiteCube
+                                                                    : textures_.white2D,
+                               set.sampler[size_t(t)]};
+    }
     const ref::LitVertexStage vertex(b);
     const ref::LitFlatGeometryStage geometry(b);
     const ref::LitFragmentStage fragment(b);
@@ -62,7 +102,7 @@ private:
     call.vertex = &vertex;
     call.geometry = d.effect == "lit-flat" ? &geometry : nullptr;
     call.fragment = &fragment;
-    call.varyings = ref::litVaryings();
+    call.varyings = ref::litVaryings(d.variant);
     if (!mesh.indices.empty()) {
       call.indices = mesh.indices.data();
       call.count = uint32_t(mesh.indices.size());
@@ -80,11 +120,21 @@ private:
   const scene::Scene& scene_; // the caller keeps the scene alive while the frame is used (as for Vulkan)
   FramePlan plan_;
   ref::Framebuffer fb_;
+  FrameTextures textures_;
 };
 
 class CpuRenderer final : public Renderer {
 public:
   explicit CpuRenderer(const RendererOptions& options) : device_(options.threads) {
+    TextureImage white;
+    white.width = white.height = 1;
+    white.format = TexelFormat::RGBA8_UNORM;
+    white.levels.push_back({1, 1, std::vector<uint8_t>(4, 255)});
+    white2D_ = *ref::Texture::build(white); // well-formed by construction
+    white.layers = 6;
+    white.cube = true;
+    white.levels[0].bytes.assign(24, 255);
+    whiteCube_ = *ref::Texture::build(white);
     info_.deviceName = "rtr CPU reference (" + std::to_string(device_.threads()) + " threads)";
     info_.driverName = "rtr reference";
     info_.driverInfo = "engine/reference, lavapipe 22.3.6 rules";
@@ -110,8 +160,11 @@ public:
     for (auto& d : plan->draws) d.desc.targets.depth = fd.depth; // one framebuffer, as on Vulkan
     auto fb = ref::Framebuffer::create(fd);
     if (!fb) return fb.error();
+    auto decoded = decodeTextures(scene);
+    if (!decoded) return decoded.error();
+    FrameTextures textures{std::move(*decoded), &white2D_, &whiteCube_};
     return std::unique_ptr<RecordedFrame>(
-        std::make_unique<CpuFrame>(device_, scene, std::move(*plan), std::move(*fb)));
+        std::make_unique<CpuFrame>(device_, scene, std::move(*plan), std::move(*fb), std::move(textures)));
   }
 
 private:
@@ -129,6 +182,7 @@ private:
   DeviceInfo info_;
   ref::Device device_;
   EffectLibrary effects_;
+  ref::Texture white2D_, whiteCube_;
 };
 
 } // namespace

@@ -96,6 +96,7 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
   const scene::Material fallback;
   std::vector<int> meshColors(scene.meshes.size(), -1); // -1 unknown, else 0/1
   DeformationPacker deformation(scene);
+  std::vector<int> materialSets(scene.materials.size(), -1); // material -> index into plan.textureSets
   const std::vector<glm::mat4> identity{glm::mat4(1.0f)};
   for (const auto& object : scene.objects) {
     if (object.mesh < 0 || object.mesh >= int(scene.meshes.size()))
@@ -117,6 +118,20 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.variant.doubleSided = m.doubleSided;
     d.variant.unlit = m.unlit || m.effect == "unlit";
     d.variant.orthographic = plan.camera.orthographic;
+    if (object.material >= 0 && object.material < int(scene.materials.size())) {
+      int& set = materialSets[size_t(object.material)];
+      if (set < 0) {
+        auto t = textureSetFor(scene, m);
+        if (!t) return t.error();
+        set = t->bits ? int(plan.textureSets.size()) : 0;
+        if (t->bits) plan.textureSets.push_back(*t);
+      }
+      d.textureSet = set;
+      const TextureSet& t = plan.textureSets[size_t(set)];
+      d.variant.textures = t.bits;
+      d.variant.projector = t.projector;
+      d.variant.textureFilter = t.filter;
+    }
     auto deform = deformation.add(object);
     if (!deform) return deform.error();
     d.variant.skinning = deform->skinning;

@@ -10,6 +10,7 @@
 #include "gfx/shader_interface.h"
 #include "render/camera_setup.h"
 #include "render/renderer.h"
+#include "render/texture_plan.h"
 #include "scene/scene.h"
 
 #include <string>
@@ -31,6 +32,7 @@ struct PlannedDraw {
   gfx::PipelineDesc desc;     // the effect's state with alpha mode, sidedness, samples and formats applied
   uint32_t firstInstance = 0; // index of the first instance record
   uint32_t instanceCount = 1;
+  int textureSet = 0; // index into FramePlan::textureSets (set 1)
 };
 
 struct FramePlan {
@@ -44,6 +46,8 @@ struct FramePlan {
   // non-empty).
   std::vector<glm::vec4> skinning, morphDeltas;
   std::vector<float> morphWeights;
+  // Set 1 per material (render/texture_plan.h); textureSets[0] is the empty set (no textures).
+  std::vector<TextureSet> textureSets{TextureSet{}};
 };
 
 // Effect state lookup: the renderer supplies the base state of an effect by name/path.

@@ -7,8 +7,11 @@
 #include "render/effect_library.h"
 #include "render/frame_plan.h"
 #include "vk/check.h"
+#include "vk/engine_layout.h"
 #include "vk/offscreen.h"
 #include "vk/pipeline.h"
+#include "vk/sampler_cache.h"
+#include "vk/texture.h"
 
 #include <cstring>
 #include <map>
@@ -53,9 +56,12 @@ public:
   std::vector<MeshBuffers> meshes_;
   vk::UniqueBuffer frameUbo_, lightUbo_, instances_;
   vk::UniqueBuffer skinning_, morphDeltas_, morphWeights_; // set 0 bindings 2..4
-  vk::UniqueBuffer constantStream_; // bindings 5, 6 of unskinned draws (stride 0, see vk::meshVertexInput)
+  vk::UniqueBuffer constantStream_;   // bindings 5, 6 of unskinned draws (stride 0, see vk::meshVertexInput)
+  std::vector<vk::Texture> textures_; // the scene's textures (index = Scene::textures)
+  std::vector<vk::UniqueBuffer> textureBlocks_; // one TextureBlock per plan texture set
   vk::UniqueDescriptorPool pool_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
+  std::vector<VkDescriptorSet> textureSets_; // set 1, one per FramePlan::textureSets
   vk::UniqueCommandBuffer renderCmd_, readbackCmd_;
   vk::UniqueFence fence_;
 
@@ -86,12 +92,15 @@ private:
   Result<VkPipeline> pipeline(const PlannedDraw& draw);
   static Result<gfx::PipelineDesc> effectState(void* self, const std::string& effect);
   void uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const;
+  Result<void> uploadTextures(const scene::Scene& scene, VulkanFrame& f) const;
   void bindResources(VulkanFrame& f, const FramePlan& plan) const;
+  Result<void> bindTextureSets(VulkanFrame& f, const FramePlan& plan);
 
   std::unique_ptr<vk::Context> ctx_;
   DeviceInfo info_;
-  vk::UniqueDescriptorSetLayout setLayout_;
-  vk::UniquePipelineLayout pipelineLayout_;
+  vk::EngineLayout layout_;
+  std::unique_ptr<vk::SamplerCache> samplers_;
+  vk::Texture white2D_, whiteCube_; // what unbound texture slots hold
   EffectLibrary effects_;
   std::map<PipelineKey, vk::UniquePipeline> pipelines_;
 };
@@ -111,34 +120,24 @@ Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& 
   r->info_.maxImageDimension2D = int(props.limits.maxImageDimension2D);
   r->info_.sampleCounts = r->ctx_->framebufferSampleCounts();
 
-  // One layout for every effect: the engine interface of shaders/lib/interface.glsl.
-  const VkShaderStageFlags stages =
-      VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-  const VkShaderStageFlags vertex = VK_SHADER_STAGE_VERTEX_BIT;
-  VkDescriptorSetLayoutBinding bindings[] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},                         // FrameBlock
-      {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},                         // LightBlock
-      {gfx::kSkinningBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr},     // joint palettes
-      {gfx::kMorphDeltasBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr},  // morph deltas
-      {gfx::kMorphWeightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph weights
-  };
-  VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = uint32_t(std::size(bindings));
-  dci.pBindings = bindings;
-  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateDescriptorSetLayout(r->ctx_->device(), &dci, nullptr, &setLayout));
-  r->ctx_->name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, setLayout, "engine interface set 0");
-  r->setLayout_ = vk::UniqueDescriptorSetLayout(*r->ctx_, setLayout);
-  VkPushConstantRange materialRange = {stages, 0, sizeof(GpuMaterial)};
-  VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  pci.pushConstantRangeCount = 1;
-  pci.pPushConstantRanges = &materialRange;
-  pci.setLayoutCount = 1;
-  pci.pSetLayouts = &r->setLayout_.get();
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreatePipelineLayout(r->ctx_->device(), &pci, nullptr, &layout));
-  r->ctx_->name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, "engine interface layout");
-  r->pipelineLayout_ = vk::UniquePipelineLayout(*r->ctx_, layout);
+  auto layout = vk::createEngineLayout(*r->ctx_);
+  if (!layout) return layout.error();
+  r->layout_ = std::move(*layout);
+
+  r->samplers_ = std::make_unique<vk::SamplerCache>(*r->ctx_);
+  TextureImage white;
+  white.width = white.height = 1;
+  white.format = TexelFormat::RGBA8_UNORM;
+  white.levels.push_back({1, 1, std::vector<uint8_t>(4, 255)});
+  auto white2D = vk::uploadTexture(*r->ctx_, white, {false, "unbound slot (white)"});
+  if (!white2D) return white2D.error();
+  r->white2D_ = std::move(*white2D);
+  white.layers = 6;
+  white.cube = true;
+  white.levels[0].bytes.assign(24, 255);
+  auto whiteCube = vk::uploadTexture(*r->ctx_, white, {false, "unbound cube slot (white)"});
+  if (!whiteCube) return whiteCube.error();
+  r->whiteCube_ = std::move(*whiteCube);
   return std::unique_ptr<Renderer>(std::move(r));
 }
 
@@ -173,7 +172,7 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
     info.specialization.push_back({uint32_t(id), constants[id]});
   info.vertexInput = vk::meshVertexInput(e.vertex, draw.variant.skinning != 0);
   info.desc = draw.desc;
-  info.layout = pipelineLayout_.get();
+  info.layout = layout_.pipeline.get();
   auto p = vk::createGraphicsPipeline(*ctx_, info);
   if (!p) return p.error();
   VkPipeline handle = p->get();
@@ -233,6 +232,60 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
   }
 }
 
+Result<void> VulkanRenderer::uploadTextures(const scene::Scene& scene, VulkanFrame& f) const {
+  f.textures_.clear();
+  for (const scene::Texture& t : scene.textures) {
+    auto uploaded =
+        vk::uploadTexture(*ctx_, t.image, {t.mips == scene::MipSource::Gpu, "texture '" + t.name + "'"});
+    if (!uploaded) return uploaded.error();
+    f.textures_.push_back(std::move(*uploaded));
+  }
+  return {};
+}
+
+// One descriptor set 1 per texture set of the plan: the slots' image views with their samplers (the white
+// textures where a slot is unbound) and the TextureBlock.
+Result<void> VulkanRenderer::bindTextureSets(VulkanFrame& f, const FramePlan& plan) {
+  const auto count = uint32_t(plan.textureSets.size());
+  VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = f.pool_.get();
+  ai.descriptorSetCount = count;
+  std::vector<VkDescriptorSetLayout> layouts(count, layout_.textureSet.get());
+  ai.pSetLayouts = layouts.data();
+  f.textureSets_.resize(count);
+  RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, f.textureSets_.data()));
+  for (uint32_t s = 0; s < count; ++s) {
+    const TextureSet& set = plan.textureSets[s];
+    f.textureBlocks_.push_back(vk::makeBuffer(*ctx_, sizeof set.block, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                              true, "texture block " + std::to_string(s)));
+    std::memcpy(f.textureBlocks_.back()->mapped, &set.block, sizeof set.block);
+    VkDescriptorImageInfo images[kTextureBindings];
+    for (int b = 0; b < kTextureBindings; ++b) {
+      const bool cube = b == int(gfx::kCubeTextureBinding);
+      const vk::Texture& t = set.texture[size_t(b)] >= 0 ? f.textures_[size_t(set.texture[size_t(b)])]
+                             : cube                      ? whiteCube_
+                                                         : white2D_;
+      auto sampler = samplers_->get(set.sampler[size_t(b)]);
+      if (!sampler) return sampler.error();
+      images[b] = {*sampler, t.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    const VkDescriptorBufferInfo block = {f.textureBlocks_.back()->buffer, 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                      {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    writes[0].dstSet = writes[1].dstSet = f.textureSets_[s];
+    writes[0].dstBinding = 0; // bindings 0..5 are consecutive: one write fills them all
+    writes[0].descriptorCount = kTextureBindings;
+    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[0].pImageInfo = images;
+    writes[1].dstBinding = gfx::kTextureBlockBinding;
+    writes[1].descriptorCount = 1;
+    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    writes[1].pBufferInfo = &block;
+    vkUpdateDescriptorSets(ctx_->device(), 2, writes, 0, nullptr);
+  }
+  return {};
+}
+
 void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const {
   auto hostBuffer = [&](const void* data, size_t size, VkBufferUsageFlags usage, const char* name) {
     auto b = vk::makeBuffer(*ctx_, std::max<size_t>(size, 16), usage, true, name);
@@ -254,11 +307,14 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
   f.constantStream_ =
       hostBuffer(zeros, sizeof zeros, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "unskinned joints/weights");
 
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
+  const auto textureSets = uint32_t(plan.textureSets.size());
+  VkDescriptorPoolSize sizes[] = {
+      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 + textureSets},
+      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(kTextureBindings) * textureSets}};
   VkDescriptorPoolCreateInfo pci = {VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pci.maxSets = 1;
-  pci.poolSizeCount = 2;
+  pci.maxSets = 1 + textureSets;
+  pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   RTR_VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pci, nullptr, &pool));
@@ -267,7 +323,7 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
   VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   ai.descriptorPool = pool;
   ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &setLayout_.get();
+  ai.pSetLayouts = &layout_.frameSet.get();
   RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, &f.set_));
 
   VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE},
@@ -310,7 +366,9 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   auto f = std::make_unique<VulkanFrame>(*ctx_);
   f->target_ = std::move(*target);
   uploadMeshes(scene, *f);
+  RTR_TRY(uploadTextures(scene, *f));
   bindResources(*f, *plan);
+  RTR_TRY(bindTextureSets(*f, *plan));
   f->fence_ = vk::makeFence(*ctx_, "frame fence");
   f->renderCmd_ = vk::makeCommandBuffer(*ctx_, "frame render");
   f->readbackCmd_ = vk::makeCommandBuffer(*ctx_, "frame readback");
@@ -319,7 +377,7 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   VkCommandBuffer cmd = f->renderCmd_.get();
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
   f->target_.begin(cmd, plan->clear);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 1, &f->set_, 0,
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.pipeline.get(), 0, 1, &f->set_, 0,
                           nullptr);
   const VkDeviceSize zero = 0;
   vkCmdBindVertexBuffers(cmd, gfx::kInstanceBinding, 1, &f->instances_->buffer, &zero);
@@ -329,6 +387,7 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   VkPipeline bound = VK_NULL_HANDLE;
   int boundMesh = -1, boundSkinStreams = -1; // mesh whose joints/weights are bound, -1: the constant stream
   const GpuMaterial* boundMaterial = nullptr;
+  int boundTextureSet = -1;
   const VkShaderStageFlags materialStages =
       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   for (size_t i = 0; i < plan->draws.size(); ++i) {
@@ -337,8 +396,13 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
     if (mesh.vertexCount == 0) continue;
     if (pipelines[i] != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipelines[i]);
     if (!boundMaterial || std::memcmp(boundMaterial, &d.material, sizeof d.material) != 0) {
-      vkCmdPushConstants(cmd, pipelineLayout_.get(), materialStages, 0, sizeof d.material, &d.material);
+      vkCmdPushConstants(cmd, layout_.pipeline.get(), materialStages, 0, sizeof d.material, &d.material);
       boundMaterial = &d.material;
+    }
+    if (d.textureSet != boundTextureSet) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.pipeline.get(), gfx::kTextureSet,
+                              1, &f->textureSets_[size_t(d.textureSet)], 0, nullptr);
+      boundTextureSet = d.textureSet;
     }
     if (d.mesh != boundMesh) {
       const VkBuffer buffers[4] = {mesh.vertices->buffer, mesh.vertices->buffer, mesh.vertices->buffer,

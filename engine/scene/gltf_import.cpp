@@ -34,7 +34,8 @@ namespace {
 using namespace gltf;
 
 constexpr const char* kSupportedExtensions[] = {"KHR_materials_unlit", "KHR_lights_punctual",
-                                                "KHR_mesh_quantization", "KHR_materials_emissive_strength"};
+                                                "KHR_mesh_quantization", "KHR_materials_emissive_strength",
+                                                "KHR_texture_transform"};
 
 // glTF 2.0 §3.12: a loader that does not support a required extension must fail.
 Result<void> checkRequiredExtensions(const Context& ctx) {
@@ -174,7 +175,12 @@ Result<Scene> convert(Context& ctx, const std::filesystem::path& path) {
   RTR_TRY(checkAllAccessors(ctx));
   Scene scene;
   scene.source = path;
-  for (size_t i = 0; i < ctx.model.materials.size(); ++i) scene.materials.push_back(convertMaterial(ctx, i));
+  TextureTable textures(ctx, scene.textures);
+  for (size_t i = 0; i < ctx.model.materials.size(); ++i) {
+    auto material = convertMaterial(ctx, i, textures);
+    RTR_TRY(material);
+    scene.materials.push_back(std::move(*material));
+  }
   auto firstMesh = convertMeshes(ctx, scene);
   RTR_TRY(firstMesh);
   auto tree = buildNodeTree(ctx);

@@ -116,10 +116,17 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
   return false;
 }
 
-// Records that an image exists and leaves it undecoded (see gltf_load.h for why the bytes are not read).
-bool recordImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                 const unsigned char*, int, void*) {
+// Keeps the encoded bytes of a data: URI or external-file image in image->image (as_is = true) for
+// gltf_texture.cpp to decode with OpenImageIO; nothing is decoded here. For a bufferView image tinygltf
+// passes bytes of a view it has not bounds-checked, so they are not read: gltf_texture.cpp reads the view
+// itself, after checking it lies inside its buffer.
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
   image->image.clear();
+  image->as_is = false;
+  if (image->bufferView >= 0 || bytes == nullptr || size <= 0) return true;
+  image->image.assign(bytes, bytes + size);
+  image->as_is = true;
   return true;
 }
 
@@ -144,7 +151,7 @@ Result<LoadedModel> loadModel(const std::filesystem::path& path) {
 
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({&fileExists, &expandFilePath, &readWholeFile, &writeWholeFile, nullptr});
-  loader.SetImageLoader(&recordImage, nullptr);
+  loader.SetImageLoader(&keepEncodedImage, nullptr);
   LoadedModel out;
   std::string err, warn;
   bool ok = false;

@@ -14,17 +14,53 @@ float unitClamp(double v) {
   return float(std::clamp(v, 0.0, 1.0));
 }
 
-void warnIgnoredTextures(Context& ctx, const tinygltf::Material& g, const std::string& name) {
-  const std::pair<const char*, int> slots[] = {
-      {"baseColorTexture", g.pbrMetallicRoughness.baseColorTexture.index},
-      {"metallicRoughnessTexture", g.pbrMetallicRoughness.metallicRoughnessTexture.index},
-      {"normalTexture", g.normalTexture.index},
-      {"occlusionTexture", g.occlusionTexture.index},
-      {"emissiveTexture", g.emissiveTexture.index},
+// The four texture units the Blinn-Phong mapping uses (gltf_material.h); metallicRoughnessTexture has no
+// counterpart and is reported.
+Result<void> convertTextures(Context& ctx, const tinygltf::Material& g, size_t index, TextureTable& table,
+                             Material& m) {
+  const std::string where = jsonPath("materials", index);
+  const auto& pbr = g.pbrMetallicRoughness;
+  struct Unit {
+    TextureSlotId id;
+    TextureRef ref;
+    ColorSpace space;
+    std::string path;
+    float scale;
   };
-  for (const auto& [slot, texture] : slots)
-    if (texture >= 0)
-      ctx.warn("material '" + name + "': " + slot + " ignored (textures arrive in a later version)");
+  const Unit units[] = {
+      {TextureSlotId::BaseColor,
+       {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions},
+       ColorSpace::Srgb,
+       where + ".pbrMetallicRoughness.baseColorTexture",
+       1.0f},
+      {TextureSlotId::Emissive,
+       {g.emissiveTexture.index, g.emissiveTexture.texCoord, &g.emissiveTexture.extensions},
+       ColorSpace::Srgb,
+       where + ".emissiveTexture",
+       1.0f},
+      {TextureSlotId::Occlusion,
+       {g.occlusionTexture.index, g.occlusionTexture.texCoord, &g.occlusionTexture.extensions},
+       ColorSpace::Linear,
+       where + ".occlusionTexture",
+       float(g.occlusionTexture.strength)},
+      {TextureSlotId::Normal,
+       {g.normalTexture.index, g.normalTexture.texCoord, &g.normalTexture.extensions},
+       ColorSpace::Linear,
+       where + ".normalTexture",
+       float(g.normalTexture.scale)},
+  };
+  for (const Unit& u : units) {
+    if (u.ref.index < 0) continue;
+    auto slot = table.slot(u.ref, u.space, u.path);
+    RTR_TRY(slot);
+    slot->scale = std::isfinite(u.scale) ? u.scale : 1.0f;
+    m.slot(u.id) = *slot;
+  }
+  if (pbr.metallicRoughnessTexture.index >= 0)
+    ctx.warn("material '" + m.name +
+             "': metallicRoughnessTexture ignored (the Blinn-Phong mapping takes metallicFactor and "
+             "roughnessFactor only; it has no per-pixel metalness or roughness)");
+  return {};
 }
 
 AlphaMode alphaModeOf(Context& ctx, const tinygltf::Material& g, const std::string& name) {
@@ -51,7 +87,7 @@ float shininessFromRoughness(float roughness) {
   return std::clamp(m, kMinShininess, kMaxShininess);
 }
 
-Material convertMaterial(Context& ctx, size_t index) {
+Result<Material> convertMaterial(Context& ctx, size_t index, TextureTable& textures) {
   const tinygltf::Material& g = ctx.model.materials[index];
   const auto& pbr = g.pbrMetallicRoughness;
   Material m;
@@ -71,7 +107,7 @@ Material convertMaterial(Context& ctx, size_t index) {
   m.doubleSided = g.doubleSided;
   m.alphaMode = alphaModeOf(ctx, g, m.name);
   m.alphaCutoff = float(std::max(g.alphaCutoff, 0.0));
-  warnIgnoredTextures(ctx, g, m.name);
+  RTR_TRY(convertTextures(ctx, g, index, textures, m));
   return m;
 }
 

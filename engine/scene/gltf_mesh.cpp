@@ -81,7 +81,19 @@ std::string meshName(const tinygltf::Mesh& m, size_t meshIndex, size_t primitive
   return name;
 }
 
-// Fills `mesh.vertices` from POSITION, NORMAL, COLOR_0 and TEXCOORD_0; returns whether NORMAL was present.
+// The accepted formats of TEXCOORD_n: float or (normalized) 8/16-bit integers (KHR_mesh_quantization).
+Result<FloatArray> readTexcoord(Context& ctx, const tinygltf::Primitive& prim, int set,
+                                const std::string& where, size_t vertexCount) {
+  return readAttribute(ctx, prim, "TEXCOORD_" + std::to_string(set), where, vertexCount, {TINYGLTF_TYPE_VEC2},
+                       {{kFloat, N::Forbidden},
+                        {kUByte, N::Either},
+                        {kUShort, N::Either},
+                        {kByte, N::Either},
+                        {kShort, N::Either}});
+}
+
+// Fills `mesh.vertices` from POSITION, NORMAL, COLOR_0 and TEXCOORD_0, and `mesh.uv1` from TEXCOORD_1;
+// returns whether NORMAL was present.
 Result<bool> readVertices(Context& ctx, const tinygltf::Primitive& prim, const std::string& where,
                           Mesh& mesh) {
   const auto pos = prim.attributes.find("POSITION");
@@ -104,13 +116,12 @@ Result<bool> readVertices(Context& ctx, const tinygltf::Primitive& prim, const s
   auto colors = readAttribute(ctx, prim, "COLOR_0", where, *count, {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4},
                               {{kFloat, N::Forbidden}, {kUByte, N::Required}, {kUShort, N::Required}});
   RTR_TRY(colors);
-  auto uvs = readAttribute(ctx, prim, "TEXCOORD_0", where, *count, {TINYGLTF_TYPE_VEC2},
-                           {{kFloat, N::Forbidden},
-                            {kUByte, N::Either},
-                            {kUShort, N::Either},
-                            {kByte, N::Either},
-                            {kShort, N::Either}});
+  auto uvs = readTexcoord(ctx, prim, 0, where, *count);
   RTR_TRY(uvs);
+  auto uvs1 = readTexcoord(ctx, prim, 1, where, *count);
+  RTR_TRY(uvs1);
+  mesh.uv1.resize(uvs1->count);
+  for (size_t i = 0; i < uvs1->count; ++i) mesh.uv1[i] = {uvs1->values[i * 2], uvs1->values[i * 2 + 1]};
   mesh.vertices.resize(*count);
   for (size_t i = 0; i < *count; ++i) {
     gfx::Vertex& v = mesh.vertices[i];
@@ -170,6 +181,8 @@ Result<Mesh> convertPrimitive(Context& ctx, size_t meshIndex, size_t primitiveIn
     std::vector<uint32_t> copiedFrom;
     RTR_TRY(makeFlatNormals(ctx, mesh, where, &copiedFrom));
     extendBlendData(mesh, originalCount, copiedFrom);
+    if (mesh.uv1.size() == originalCount)
+      for (uint32_t from : copiedFrom) mesh.uv1.push_back(mesh.uv1[from]);
   }
   computeLocalBounds(mesh);
   return mesh;

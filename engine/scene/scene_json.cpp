@@ -1,4 +1,5 @@
-// rtr's scene JSON (docs/scene-format.md): the top level, materials; cameras and lights are in
+// rtr's scene JSON (docs/scene-format.md): the top level, materials; textures are in scene_json_textures.cpp
+// and the materials' texture keys in scene_json_texture_slots.cpp; cameras and lights are in
 // scene_json_view.cpp, objects and meshes in scene_json_objects.cpp, transforms in transform_json.cpp,
 // parents and nodes in scene_json_hierarchy.cpp, key frames in scene_json_animation.cpp, skins in
 // scene_json_skin.cpp.
@@ -77,11 +78,14 @@ void applyEffectDefaults(const Effect& e, Material& m) {
   take("alpha_cutoff", &m.alphaCutoff, 1);
 }
 
-bool readMaterial(const Value& v, const std::filesystem::path& dir, Material& m) {
+bool readMaterial(const Value& v, detail::SceneBuild& build, Material& m) {
   auto o = ObjectReader::open(v, {"effect", "base_color", "specular", "shininess", "emissive", "shading",
-                                  "alpha_mode", "alpha_cutoff", "double_sided", "unlit"});
+                                  "alpha_mode", "alpha_cutoff", "double_sided", "unlit",
+                                  // textures (scene_json_texture_slots.cpp)
+                                  "base_color_texture", "emissive_texture", "occlusion_texture",
+                                  "normal_texture", "detail_texture", "projector", "filter"});
   if (!o) return false;
-  if (auto e = o->get("effect"); e && !readEffectName(*e, dir, m.effect)) return false;
+  if (auto e = o->get("effect"); e && !readEffectName(*e, build.dir, m.effect)) return false;
   if (m.effect != "lit" && m.effect != "unlit") {
     auto effect = loadEffect(m.effect);
     if (!effect) return o->get("effect")->fail(effect.error().message);
@@ -100,7 +104,8 @@ bool readMaterial(const Value& v, const std::filesystem::path& dir, Material& m)
          o->opt("shininess", m.shininess, json::nonNegative()) &&
          o->optFloats("emissive", &m.emissive[0], 3, json::nonNegative()) &&
          o->opt("alpha_cutoff", m.alphaCutoff, json::closed(0.0, 1.0)) &&
-         o->opt("double_sided", m.doubleSided) && o->opt("unlit", m.unlit);
+         o->opt("double_sided", m.doubleSided) && o->opt("unlit", m.unlit) &&
+         detail::readMaterialTextures(*o, build, m);
 }
 
 bool readMaterials(const Value& v, detail::SceneBuild& build) {
@@ -110,7 +115,7 @@ bool readMaterials(const Value& v, detail::SceneBuild& build) {
     if (item.key().empty()) return mv.fail("material names must not be empty");
     Material m;
     m.name = item.key();
-    if (!readMaterial(mv, build.dir, m)) return false;
+    if (!readMaterial(mv, build, m)) return false;
     build.materialByName[m.name] = int(build.scene.materials.size());
     build.scene.materials.push_back(m);
   }
@@ -122,8 +127,8 @@ bool readColorOrScalar(const ObjectReader& o, std::string_view key, float* out, 
 }
 
 bool readScene(const Value& root, detail::SceneBuild& build) {
-  auto o = ObjectReader::open(
-      root, {"description", "camera", "cameras", "lights", "ambient", "clear", "materials", "objects"});
+  auto o = ObjectReader::open(root, {"description", "camera", "cameras", "lights", "ambient", "clear",
+                                     "textures", "materials", "objects"});
   if (!o) return false;
   Scene& scene = build.scene;
   std::string description;
@@ -140,6 +145,7 @@ bool readScene(const Value& root, detail::SceneBuild& build) {
     if (clear.a > 1.0f) return c->at(3).fail("alpha must be in [0, 1]");
     scene.clearColor = clear;
   }
+  if (auto t = o->get("textures"); t && !detail::readTextures(*t, build)) return false;
   if (auto m = o->get("materials"); m && !readMaterials(*m, build)) return false;
   auto objects = o->require("objects");
   if (!objects) return false;

@@ -190,7 +190,17 @@ const SceneBuild::Imported* readGltf(const Value& v, SceneBuild& build) {
   rec.skins = imported->skins;
   rec.animations = imported->animations;
   for (Mesh& m : imported->meshes) build.scene.meshes.push_back(std::move(m));
-  for (Material& m : imported->materials) build.scene.materials.push_back(std::move(m));
+  // The file's textures are appended too; its materials' slots are offset to point at them.
+  const int textureBase = int(build.scene.textures.size());
+  for (Texture& t : imported->textures) {
+    build.scene.textures.push_back(std::move(t));
+    build.textureIsSat.push_back(false);
+  }
+  for (Material& m : imported->materials) {
+    for (TextureSlot& slot : m.textures)
+      if (slot.texture >= 0) slot.texture += textureBase;
+    build.scene.materials.push_back(std::move(m));
+  }
   for (std::string& w : imported->warnings) build.scene.warnings.push_back(std::move(w));
   if (rec.objects.empty()) build.scene.warnings.push_back(p.string() + ": no objects to draw");
   return &build.gltfFiles.emplace(p.string(), std::move(rec)).first->second;

@@ -48,11 +48,24 @@ bool readCameras(const json::ObjectReader& root, Scene& scene);
 // "lights": [{...}] into scene.lights.
 bool readLights(const json::Value& v, Scene& scene);
 
+struct SceneBuild;
+
+// "textures": {name: {...}} into scene.textures (scene_json_textures.cpp): files resolved against the
+// scene's folder, procedural textures, cube maps, summed-area tables; mip chains made as each asks.
+bool readTextures(const json::Value& v, SceneBuild& build);
+
+// The texture keys of a material (scene_json_texture_slots.cpp), all optional: "base_color_texture",
+// "emissive_texture", "occlusion_texture", "normal_texture", "detail_texture", "projector", "filter". Reads
+// them from a material opened with those keys allowed; names resolve through build.textureByName.
+bool readMaterialTextures(const json::ObjectReader& o, SceneBuild& build, Material& m);
+
 // State shared while reading the objects of one scene file.
 struct SceneBuild {
   Scene& scene;
   std::filesystem::path dir;                   // the scene file's directory (absolute)
   std::map<std::string, int> materialByName;   // materials defined in the file
+  std::map<std::string, int> textureByName;    // "textures" defined in the file -> Scene::textures index
+  std::vector<bool> textureIsSat;              // per Scene::textures entry: a summed-area table ("sat_of")
   std::map<std::string, int> proceduralMeshes; // mesh key ("sphere r=.. 32x16") -> mesh index
   struct Imported {
     int meshBase = 0, materialBase = 0; // where its meshes/materials start in scene

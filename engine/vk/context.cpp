@@ -37,6 +37,15 @@ bool hasInstanceExtension(const char* name, const char* layer = nullptr) {
                      [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
+bool hasDeviceExtension(VkPhysicalDevice physical, const char* name) {
+  uint32_t n = 0;
+  RTR_VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr));
+  std::vector<VkExtensionProperties> exts(n);
+  RTR_VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, exts.data()));
+  return std::any_of(exts.begin(), exts.end(),
+                     [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
 std::string versionString(uint32_t v) {
   return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
          std::to_string(VK_API_VERSION_PATCH(v));
@@ -183,9 +192,15 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   take(have.samplerAnisotropy, enable.samplerAnisotropy, f.samplerAnisotropy);
   take(have.depthBiasClamp, enable.depthBiasClamp, f.depthBiasClamp);
 
+  VkPhysicalDeviceCustomBorderColorFeaturesEXT haveBorder = {
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
+  VkPhysicalDeviceVulkan12Features have12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan13Features have13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 have2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  const bool borderExt = hasDeviceExtension(ctx->physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
   have2.pNext = &have13;
+  have13.pNext = &have12;
+  if (borderExt) have12.pNext = &haveBorder; // chaining an unsupported extension's struct is not allowed
   vkGetPhysicalDeviceFeatures2(ctx->physical_, &have2);
   if (!have13.dynamicRendering || !have13.synchronization2)
     return makeError(std::string("device '") + ctx->props_.deviceName +
@@ -196,6 +211,23 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   v13.maintenance4 = have13.maintenance4; // relaxed stage-interface matching (an unread output is fine)
   VkPhysicalDeviceVulkan12Features v12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   v12.pNext = &v13;
+  take(have12.samplerMirrorClampToEdge, v12.samplerMirrorClampToEdge, f.samplerMirrorClampToEdge);
+  // Custom border colours: only with customBorderColorWithoutFormat too, since samplers are created
+  // without knowing the image they will sample.
+  VkPhysicalDeviceCustomBorderColorFeaturesEXT border = {
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT};
+  std::vector<const char*> deviceExtensions = options.deviceExtensions;
+  if (borderExt && haveBorder.customBorderColors && haveBorder.customBorderColorWithoutFormat) {
+    border.customBorderColors = VK_TRUE;
+    border.customBorderColorWithoutFormat = VK_TRUE;
+    border.pNext = v12.pNext;
+    v12.pNext = &border;
+    f.customBorderColor = true;
+    if (std::none_of(deviceExtensions.begin(), deviceExtensions.end(), [](const char* e) {
+          return std::strcmp(e, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME) == 0;
+        }))
+      deviceExtensions.push_back(VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
+  }
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci = {VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -207,8 +239,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
   dci.pEnabledFeatures = &enable;
-  dci.enabledExtensionCount = uint32_t(options.deviceExtensions.size());
-  dci.ppEnabledExtensionNames = options.deviceExtensions.data();
+  dci.enabledExtensionCount = uint32_t(deviceExtensions.size());
+  dci.ppEnabledExtensionNames = deviceExtensions.data();
   r = vkCreateDevice(ctx->physical_, &dci, nullptr, &ctx->device_);
   if (r != VK_SUCCESS)
     return makeError(std::string("vkCreateDevice failed on '") + ctx->props_.deviceName +

@@ -25,6 +25,12 @@ struct DeviceFeatures {
   bool geometryShader = false, fillModeNonSolid = false, wideLines = false, largePoints = false;
   bool sampleRateShading = false, depthClamp = false, depthBounds = false, dualSrcBlend = false;
   bool alphaToOne = false, independentBlend = false, samplerAnisotropy = false, depthBiasClamp = false;
+  // Texturing (issue 5): VkPhysicalDeviceVulkan12Features::samplerMirrorClampToEdge (address mode
+  // mirror-clamp-to-edge), and VK_EXT_custom_border_color with both customBorderColors and
+  // customBorderColorWithoutFormat (the sampler cache does not know the image format) — enabled only
+  // when the device offers all three.
+  bool samplerMirrorClampToEdge = false;
+  bool customBorderColor = false;
 };
 
 class Context {

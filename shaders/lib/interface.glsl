@@ -62,22 +62,34 @@ layout(constant_id = 8) const bool kAlphaBlend = false;
 layout(constant_id = 9) const int kSkinning = 0;
 // Morph targets (§4.5): 0 none, else the mesh's target count, so the sum over targets is unrolled.
 layout(constant_id = 10) const int kMorphTargets = 0;
+// Texturing (note §6, lib/textures.glsl): bit i set = texture slot i is sampled (0 base colour, 1 emissive,
+// 2 occlusion, 3 normal, 4 detail); the base colour's projector function (0 the mesh's uv, 1 planar,
+// 2 spherical, 3 cylindrical, 4 cube map) and filter (0 the sampler's, 1 bicubic, 2 distance field,
+// 3 summed-area table); 2 UV sets when some slot reads TEXCOORD_1.
+layout(constant_id = 11) const int kTextures = 0;
+layout(constant_id = 12) const int kProjector = 0;
+layout(constant_id = 13) const int kTextureFilter = 0;
+layout(constant_id = 14) const int kUvSets = 1;
 
 // The directional lights (note §5.2), a uniform block sized by the light count: uniform loads are the
 // cheapest memory reads a pixel shader has (on lavapipe a storage buffer here costs ~10 % of the frame).
 layout(set = 0, binding = 1, std140) uniform LightBlock { LightData lights[kLightCount]; };
 
 // The sum over all lights plus ambient and emission (note §5.5.1):
-//   L_o = emissive + K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
-// where c_v is the vertex colour (white without one).
-vec3 shadeAllLights(vec3 P, vec3 n, vec3 vertexColor) {
+//   L_o = emissive + o K_a ⊗ c_v + Σ_k (K_d ⊗ c_v + K_s cos^m θ_h) ⊗ E_Lk cos θ_ik
+// where c_v scales c_diff (the vertex colour times the base colour texel, white without either) and o is
+// the ambient occlusion (1 without an occlusion texture).
+vec3 shadeAllLights(vec3 P, vec3 n, vec3 diffuseScale, float occlusion, vec3 emissive) {
   vec3 v = viewVector(vec4(frame.eye.xyz, kOrthographic ? 0.0 : 1.0), P); // folds away per variant
-  vec3 Kd = material.Kd.rgb * vertexColor;
-  vec3 Lo = material.emissive.rgb + material.Ka.rgb * vertexColor;
+  vec3 Kd = material.Kd.rgb * diffuseScale;
+  vec3 Lo = emissive + occlusion * material.Ka.rgb * diffuseScale;
   for (int k = 0; k < kLightCount; ++k)
     Lo += blinnPhongDirectional(n, v, lights[k].toLight.xyz, lights[k].irradiance.rgb, Kd, material.Ks.rgb,
                                 material.Ks.w);
   return Lo;
+}
+vec3 shadeAllLights(vec3 P, vec3 n, vec3 diffuseScale) {
+  return shadeAllLights(P, n, diffuseScale, 1.0, material.emissive.rgb);
 }
 
 #endif

@@ -6,10 +6,12 @@
 #include "support/paths.h"
 
 #include <OpenImageIO/imageio.h>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -349,4 +351,141 @@ TEST(TextureLoad, BadFilesGiveOneLineNamingTheFile) {
   auto dirErr = rtr::loadTexture(dir, rtr::ColorSpace::Linear);
   ASSERT_FALSE(dirErr.ok());
   expectOneLineNaming(dirErr.error(), dir);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Decoding from memory (glTF data: URIs and buffer views): the same texels as from the file, formats
+// recognised from the bytes, one-line errors naming the display name.
+
+namespace {
+
+std::vector<uint8_t> fileBytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+TEST(TextureMemory, PngJpegTgaAndExrDecodeToTheFileTexels) {
+  const fs::path dir = freshDir("memory");
+  struct Case {
+    const char* file;
+    int channels;
+    OIIO::TypeDesc type;
+    const char* displayName; // TGA has no signature: its display name's extension selects the reader
+  };
+  const Case cases[] = {{"a.png", 3, OIIO::TypeDesc::UINT8, "image 0"},
+                        {"b.jpg", 1, OIIO::TypeDesc::UINT8, "image 1"},
+                        {"c.tga", 4, OIIO::TypeDesc::UINT8, "textures/c.tga"},
+                        {"d.exr", 2, OIIO::TypeDesc::HALF, "image 3"}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file);
+    const fs::path file = dir / c.file;
+    writeOiio(file, 5, 3, c.channels, c.type);
+    const std::vector<uint8_t> bytes = fileBytes(file);
+    ASSERT_FALSE(bytes.empty());
+    auto fromFile = rtr::loadTexture(file, rtr::ColorSpace::Srgb);
+    auto fromMemory =
+        rtr::loadTextureFromMemory(bytes.data(), bytes.size(), c.displayName, rtr::ColorSpace::Srgb);
+    ASSERT_TRUE(fromFile.ok()) << fromFile.error().message;
+    ASSERT_TRUE(fromMemory.ok()) << fromMemory.error().message;
+    EXPECT_EQ(fromMemory->width, 5);
+    EXPECT_EQ(fromMemory->height, 3);
+    EXPECT_EQ(fromMemory->format, fromFile->format);
+    ASSERT_EQ(fromMemory->levels.size(), 1u);
+    EXPECT_EQ(fromMemory->levels[0].bytes, fromFile->levels[0].bytes);
+  }
+  // The expansion rules hold for memory too: the PNG's pixel 2, green = (2*40 + 60 + 10) = 150.
+  const std::vector<uint8_t> png = fileBytes(dir / "a.png");
+  auto t = rtr::loadTextureFromMemory(png.data(), png.size(), "x", rtr::ColorSpace::Linear);
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_EQ(t->format, TexelFormat::RGBA8_UNORM);
+  EXPECT_EQ(t->levels[0].bytes[2 * 4 + 1], expectedByte(2, 1));
+  EXPECT_EQ(t->levels[0].bytes[2 * 4 + 3], 255); // no alpha in the file: 1
+}
+
+TEST(TextureMemory, BadBytesGiveOneLineNamingTheDisplayName) {
+  const fs::path dir = freshDir("memory-bad");
+  const std::string name = "scene.gltf: $.images[2]";
+  auto expectError = [&](const std::vector<uint8_t>& bytes, const std::string& why) {
+    SCOPED_TRACE(why);
+    auto r = rtr::loadTextureFromMemory(bytes.data(), bytes.size(), name, rtr::ColorSpace::Srgb);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message.find('\n'), std::string::npos) << r.error().message;
+    EXPECT_EQ(r.error().message.rfind(name + ": cannot load texture: ", 0), 0u) << r.error().message;
+  };
+  expectError({}, "empty");
+  const std::string text = "not an image\nat all\n";
+  expectError(std::vector<uint8_t>(text.begin(), text.end()), "text");
+  {
+    auto out = OIIO::ImageOutput::create((dir / "full.png").string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open((dir / "full.png").string(), OIIO::ImageSpec(64, 64, 4, OIIO::TypeDesc::UINT8)));
+    const std::vector<uint8_t> px = noise(64 * 64 * 4, 5);
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    ASSERT_TRUE(out->close());
+  }
+  std::vector<uint8_t> png = fileBytes(dir / "full.png");
+  ASSERT_GT(png.size(), 8000u);
+  auto big = rtr::loadTextureFromMemory(png.data(), png.size(), name, rtr::ColorSpace::Srgb, 32);
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.error().message.find("exceeds the maximum texture size 32"), std::string::npos)
+      << big.error().message;
+  png.resize(png.size() / 2);
+  expectError(png, "truncated");
+  png.resize(40); // the signature and part of the header only
+  expectError(png, "header only");
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Layers (cube faces, array layers): each layer is filtered on its own.
+
+TEST(TextureMips, EachLayerIsFilteredOnItsOwn) {
+  const int w = 12, h = 6, layers = 3;
+  const size_t layerBytes = size_t(w) * h * 4;
+  std::vector<uint8_t> all;
+  std::vector<TextureImage> single;
+  for (int l = 0; l < layers; ++l) {
+    const std::vector<uint8_t> bytes = noise(layerBytes, 100 + uint32_t(l));
+    all.insert(all.end(), bytes.begin(), bytes.end());
+    single.push_back(makeRgba8(w, h, TexelFormat::RGBA8_SRGB, bytes));
+    ASSERT_TRUE(rtr::generateMipsCpu(single.back(), MipFilter::Box).ok());
+  }
+  TextureImage stacked = makeRgba8(w, h, TexelFormat::RGBA8_SRGB, all);
+  stacked.layers = layers;
+  ASSERT_TRUE(rtr::generateMipsCpu(stacked, MipFilter::Box).ok());
+  ASSERT_EQ(stacked.levels.size(), 4u); // 12x6, 6x3, 3x1, 1x1
+  for (size_t i = 0; i < stacked.levels.size(); ++i) {
+    const rtr::MipLevel& level = stacked.levels[i];
+    const size_t per = size_t(level.width) * level.height * 4;
+    ASSERT_EQ(level.bytes.size(), per * layers) << "level " << i;
+    for (int l = 0; l < layers; ++l) {
+      const std::vector<uint8_t> part(level.bytes.begin() + std::ptrdiff_t(per * l),
+                                      level.bytes.begin() + std::ptrdiff_t(per * (l + 1)));
+      EXPECT_EQ(part, single[size_t(l)].levels[i].bytes) << "level " << i << ", layer " << l;
+    }
+  }
+}
+
+TEST(TextureMips, NeighbouringLayersDoNotBleed) {
+  // Layer 0 black, layer 1 white: every level of each stays exactly 0 / 255 (no filter reaches across).
+  const int n = 8;
+  std::vector<uint8_t> bytes(size_t(n) * n * 4 * 2, 255);
+  std::fill(bytes.begin(), bytes.begin() + std::ptrdiff_t(n * n * 4), uint8_t(0));
+  for (MipFilter f : {MipFilter::Box, MipFilter::Triangle, MipFilter::Lanczos3, MipFilter::Kaiser}) {
+    TextureImage t = makeRgba8(n, n, TexelFormat::RGBA8_UNORM, bytes);
+    t.layers = 2;
+    ASSERT_TRUE(rtr::generateMipsCpu(t, f).ok());
+    for (size_t i = 1; i < t.levels.size(); ++i) {
+      const size_t per = t.levels[i].bytes.size() / 2;
+      for (size_t k = 0; k < per; ++k) {
+        ASSERT_EQ(t.levels[i].bytes[k], 0) << "filter " << int(f) << " level " << i;
+        ASSERT_EQ(t.levels[i].bytes[per + k], 255) << "filter " << int(f) << " level " << i;
+      }
+    }
+  }
+  TextureImage wrong = makeRgba8(n, n, TexelFormat::RGBA8_UNORM, bytes);
+  wrong.layers = 3; // bytes for 2 layers only
+  EXPECT_FALSE(rtr::generateMipsCpu(wrong, MipFilter::Box).ok());
+  EXPECT_EQ(wrong.levels.size(), 1u);
 }

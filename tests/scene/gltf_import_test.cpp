@@ -348,8 +348,8 @@ TEST(gltfImport, MaterialDefaultsAndModes) {
   expectVec3(s.materials[4].specular, {0.04f, 0.04f, 0.04f});
 }
 
-TEST(gltfImport, TexturedMaterialWarnsAndLoadsWithoutDecodingTheImage) {
-  // The image bytes are not a PNG at all: they are never decoded (textures arrive later).
+TEST(gltfImport, TexturedMaterialWithAnUndecodableImageFails) {
+  // The image bytes are not a PNG at all: textures are decoded now (gltf_texture_test.cpp has the rest).
   json j = triangleModel();
   j["images"] = json::array({{{"uri", "data:image/png;base64,AAAA"}}});
   j["textures"] = json::array({{{"source", 0}}});
@@ -358,15 +358,7 @@ TEST(gltfImport, TexturedMaterialWarnsAndLoadsWithoutDecodingTheImage) {
                                    "normalTexture": {"index": 0}}])");
   j["meshes"][0]["primitives"][0]["material"] = 0;
   const fs::path file = writeJson(j);
-  auto r = importGltf(file);
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  const auto& w = r->warnings;
-  EXPECT_NE(std::find(w.begin(), w.end(),
-                      file.string() +
-                          ": material 'tex': baseColorTexture ignored (textures arrive in a later version)"),
-            w.end());
-  EXPECT_TRUE(hasWarning(*r, "material 'tex': normalTexture ignored"));
-  EXPECT_EQ(r->materials[0].baseColor, glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
+  EXPECT_CONTAINS(errorOf(importGltf(file), file), ": $.images[0]: cannot decode the data: URI: ");
 }
 
 TEST(gltfImport, PerspectiveCameraWithoutFarOrAspect) {

@@ -165,16 +165,13 @@ TEST(gltfSamples, OrientationTestArrowsPointAtTheirTargets) {
   }
 }
 
-TEST(gltfSamples, TexturedMaterialFallsBackToItsFactorWithAWarning) {
+TEST(gltfSamples, TexturedMaterialKeepsItsFactorBesideItsTexture) {
   RTR_REQUIRE_SAMPLE("TextureCoordinateTest");
   const Scene s = importSample("TextureCoordinateTest");
-  const std::string file = samplePath("TextureCoordinateTest").string();
-  const std::string expected =
-      file + ": material 'BottomLeftMat': baseColorTexture ignored (textures arrive in a later version)";
-  EXPECT_NE(std::find(s.warnings.begin(), s.warnings.end(), expected), s.warnings.end());
   const auto mat = std::find_if(s.materials.begin(), s.materials.end(),
                                 [](const Material& m) { return m.name == "BottomLeftMat"; });
   ASSERT_NE(mat, s.materials.end());
+  EXPECT_EQ(mat->slot(TextureSlotId::BaseColor).texture, 0); // gltf_texture_test.cpp checks the texture
   // baseColorFactor (0, 0.16, 0.8, 1) with metallic 0: the factor itself.
   EXPECT_NEAR(mat->baseColor.g, 0.16f, 1e-6f);
   EXPECT_NEAR(mat->baseColor.b, 0.8f, 1e-6f);

@@ -6,6 +6,7 @@
 #include "shaders/builtin.h"
 #include "support/paths.h"
 #include "vk/check.h"
+#include "vk/engine_layout.h"
 #include "vk/pipeline.h"
 #include "vk_fixture.h"
 
@@ -49,32 +50,10 @@ protected:
   static void SetUpTestSuite() {
     VkTest::SetUpTestSuite();
     if (!haveContext()) return;
-    // The engine interface (shaders/lib/interface.glsl), built as engine/render/vulkan_renderer.cpp does.
-    const VkShaderStageFlags stages =
-        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    const VkShaderStageFlags vertex = VK_SHADER_STAGE_VERTEX_BIT;
-    const VkDescriptorSetLayoutBinding bindings[] = {
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // FrameBlock
-        {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}, // LightBlock
-        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // joint palettes
-        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph deltas
-        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vertex, nullptr}, // morph weights
-    };
-    VkDescriptorSetLayoutCreateInfo dci = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    dci.bindingCount = uint32_t(std::size(bindings));
-    dci.pBindings = bindings;
-    VkDescriptorSetLayout set = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreateDescriptorSetLayout(ctx().device(), &dci, nullptr, &set));
-    setLayout_ = UniqueDescriptorSetLayout(ctx(), set);
-    const VkPushConstantRange material = {stages, 0, 96}; // MaterialBlock: 5 x vec4, uvec4 draw
-    VkPipelineLayoutCreateInfo pci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pci.setLayoutCount = 1;
-    pci.pSetLayouts = &setLayout_.get();
-    pci.pushConstantRangeCount = 1;
-    pci.pPushConstantRanges = &material;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreatePipelineLayout(ctx().device(), &pci, nullptr, &layout));
-    layout_ = UniquePipelineLayout(ctx(), layout);
+    // The engine interface (shaders/lib/interface.glsl, textures.glsl), as the renderer builds it.
+    auto layout = createEngineLayout(ctx());
+    ASSERT_TRUE(layout) << layout.error().message;
+    layout_ = std::move(*layout);
 
     shader::CompileOptions o;
     o.stage = shader::Stage::Fragment;
@@ -114,8 +93,7 @@ protected:
       pointsVertError_ = spv.error().message;
   }
   static void TearDownTestSuite() {
-    layout_.reset();
-    setLayout_.reset();
+    layout_ = {};
     VkTest::TearDownTestSuite();
   }
 
@@ -134,7 +112,7 @@ protected:
           {VK_SHADER_STAGE_FRAGMENT_BIT, shaders::builtinSpirv("lit.frag.glsl"), "lit.frag.glsl"});
     i.vertexInput = meshVertexInput(vert);
     i.desc = d;
-    i.layout = layout_.get();
+    i.layout = layout_.pipeline.get();
     i.name = label;
     return i;
   }
@@ -181,8 +159,7 @@ protected:
   }
 
   int created_ = 0;
-  static inline UniqueDescriptorSetLayout setLayout_;
-  static inline UniquePipelineLayout layout_;
+  static inline EngineLayout layout_;
   static inline std::vector<uint32_t> dualSourceFrag_;
   static inline std::string dualSourceError_;
   static inline std::vector<uint32_t> pointsVert_;

@@ -21,14 +21,14 @@ using Locations = std::set<uint32_t>;
 TEST(SpirvInputs, BuiltinLitVertexShaderReadsPositionNormalColourAndInstanceStreams) {
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u) << "built-in lit.vert.glsl is missing";
-  // Attributes 0..2, the model matrix (mat4: locations 4..7), the normal matrix (mat3: 8..10), and the
-  // skinning streams JOINTS_0 (11) and WEIGHTS_0 (12).
-  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
+  // Attributes 0..3 (position, normal, colour, TEXCOORD_0), the model matrix (mat4: locations 4..7), the
+  // normal matrix (mat3: 8..10), and the skinning streams JOINTS_0 (11) and WEIGHTS_0 (12).
+  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
 }
 
 TEST(SpirvInputs, OutputsAndBuiltinsAreNotInputs) {
-  // The fragment shader's inputs are its varyings 0..2; its output at location 0 is not an input.
-  EXPECT_EQ(spirvInputLocations(shaders::builtinSpirv("lit.frag.glsl")), (Locations{0, 1, 2}));
+  // The fragment shader's inputs are its varyings 0..3; its output at location 0 is not an input.
+  EXPECT_EQ(spirvInputLocations(shaders::builtinSpirv("lit.frag.glsl")), (Locations{0, 1, 2, 3}));
   // A vertex shader reading only built-ins has no attribute inputs.
   shader::CompileOptions o;
   o.stage = shader::Stage::Vertex;
@@ -132,7 +132,7 @@ TEST(SpirvInputsDeathTest, TheGuardPageFaultsOnTheFirstWordPastTheEnd) {
 TEST(SpirvInputs, EveryTruncationOfTheBuiltinShaderStaysInBounds) {
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u);
-  const Locations full = {0, 1, 2, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  const Locations full = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
   for (size_t n = 0; n <= words.size(); ++n) {
     GuardedWords g(words.first(n));
     ASSERT_TRUE(g.ok());
