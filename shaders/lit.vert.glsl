@@ -13,6 +13,8 @@ layout(location = 0) in vec3 inPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec4 inColor;
 layout(location = 3) in vec2 inUV0;
+// TEXCOORD_1 (gfx/vertex.h): read only when kUvSets == 2; other variants get a stride-0 stream here.
+layout(location = 13) in vec2 inUV1;
 
 layout(location = 0) out vec3 vWorldPosition; // Phong, flat (the geometry shader needs positions)
 layout(location = 1) out vec3 vNormal;        // Phong, flat
@@ -37,6 +39,6 @@ void main() {
   }
   // Projector functions and normal mapping need the position per pixel, so textured Gouraud draws pass it.
   if (kShadingFrequency != 1 || kTextures != 0) vWorldPosition = world.xyz;
-  // One UV set (TEXCOORD_1 is not streamed yet; kUvSets == 2 reads uv0 twice, see docs/gltf.md).
-  if (kTextures != 0) vUV = vec4(inUV0, inUV0);
+  // Both UV sets; with one (kUvSets == 1) the second reads as the first, and lib/textures.glsl never looks.
+  if (kTextures != 0) vUV = vec4(inUV0, kUvSets == 2 ? inUV1 : inUV0);
 }

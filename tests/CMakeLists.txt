@@ -52,7 +52,7 @@ rtr_add_test_folder(scene rtr_scene nlohmann_json::nlohmann_json)
 rtr_add_test_folder(vk rtr_vk rtr_builtin_shaders)
 rtr_add_test_folder(scenes rtr_render rtr_scene)
 rtr_add_test_folder(cross rtr_render rtr_scene)
-rtr_add_test_folder(cli rtr_core)
+rtr_add_test_folder(cli rtr_core rtr_oiio)
 rtr_add_test_folder(raster_rules rtr_vk rtr_shader rtr_reference)
 
 # The CLI tests run the built rtr binary.

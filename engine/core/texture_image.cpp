@@ -144,12 +144,15 @@ Result<TextureImage> readMemory(const uint8_t* bytes, size_t size, const std::st
   config.attribute("oiio:UnassociatedAlpha", 1);
   config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxyPointer);
   std::string hint = formatHint(bytes, size);
-  if (hint.empty()) hint = "memory" + fs::path(name).extension().string();
+  const bool signature = !hint.empty();
+  if (!signature) hint = "memory" + fs::path(name).extension().string();
   auto in = OIIO::ImageInput::open(hint, &config, &proxy);
   if (!in) {
-    if (hint == "memory") // OpenImageIO would say that a file named "memory" does not exist
-      return loadError(name, "unknown image format (no PNG, JPEG, OpenEXR, HDR, BMP, GIF or TIFF signature)");
     std::string why = oiioOneLine(OIIO::geterror());
+    // When no reader accepts the bytes, OpenImageIO says that the made-up file name "does not exist",
+    // which would mislead (garbage bytes named "x.png" tried by the extension's reader end up here).
+    if (hint == "memory" || (!signature && why.find("does not exist") != std::string::npos))
+      return loadError(name, "unknown image format (no PNG, JPEG, OpenEXR, HDR, BMP, GIF or TIFF signature)");
     for (size_t at; (at = why.find(hint)) != std::string::npos;) why.replace(at, hint.size(), "the image");
     return loadError(name, why);
   }

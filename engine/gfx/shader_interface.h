@@ -72,10 +72,11 @@ static_assert(sizeof(GpuTextureSlot) == 32);
 
 struct GpuTextureBlock {
   GpuTextureSlot slot[kTextureSlotCount];
-  glm::mat4 projector{1.0f}; // world -> projector space (projector functions, §6.1)
-  glm::vec4 size{0.0f};      // xy: base colour level-0 size in texels, zw: 1 / size (bicubic, SAT)
+  glm::mat4 projector{1.0f};   // world -> projector space (projector functions, §6.1)
+  glm::vec4 size{0.0f};        // xy: base colour level-0 size in texels, zw: 1 / size (bicubic, SAT)
+  glm::vec4 tableOffset{0.0f}; // summed-area table: the mean subtracted before summing, added back
 };
-static_assert(sizeof(GpuTextureBlock) == 240 && offsetof(GpuTextureBlock, projector) == 160);
+static_assert(sizeof(GpuTextureBlock) == 256 && offsetof(GpuTextureBlock, projector) == 160);
 
 // The specialization constants of the engine interface, constant_id = field index: static flow control
 // (note §3.2), so each combination is its own pipeline. Plain int32 values.

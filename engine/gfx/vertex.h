@@ -12,6 +12,11 @@
 // meshes without joints, and Vulkan requires every declared vertex input to have an attribute, so for those
 // draws the pipeline reads the two streams with stride 0 from a small zeroed buffer (vk::meshVertexInput):
 // a constant the unskinned variant never reads, costing no per-vertex fetch.
+//
+// A second UV set, TEXCOORD_1 (scene::Mesh::uv1), is its own stream too (location 13, binding 7), read only
+// by variants with ShaderVariant::uvSets == 2 (a material slot with texCoord 1). The lit vertex shader
+// declares it in every variant, so every draw binds something there: the mesh's uv1 array when it has one,
+// else its uv0 array (same format and stride, so the pipeline does not depend on the mesh, and no copy).
 #include <cstddef>
 #include <cstdint>
 #include <glm/gtc/type_precision.hpp>
@@ -59,8 +64,10 @@ struct VertexStream {
 inline constexpr uint32_t kInstanceBinding = 4;
 inline constexpr uint32_t kJointsBinding = 5, kWeightsBinding = 6; // skinned meshes only
 inline constexpr uint32_t kJointsLocation = 11, kWeightsLocation = 12;
+inline constexpr uint32_t kUv1Binding = 7, kUv1Location = 13; // TEXCOORD_1, or uv0's array when none
 // location -> stream. Bindings 0..3 are the mesh's attribute arrays, binding 4 the instance records,
-// bindings 5 and 6 the skinning streams (joint indices into the skin's palette, and their weights).
+// bindings 5 and 6 the skinning streams (joint indices into the skin's palette, and their weights), binding 7
+// the second UV set.
 inline constexpr VertexStream kVertexStreams[] = {
     {0, 0, VertexFormat::Float3, 0, 12, false},                              // position
     {1, 1, VertexFormat::Float3, 0, 12, false},                              // normal
@@ -75,6 +82,7 @@ inline constexpr VertexStream kVertexStreams[] = {
     {10, 4, VertexFormat::Float3, 96, 112, true},                            // normal matrix, column 2
     {kJointsLocation, kJointsBinding, VertexFormat::UShort4, 0, 8, false},   // JOINTS_0 (glm::u16vec4)
     {kWeightsLocation, kWeightsBinding, VertexFormat::Float4, 0, 16, false}, // WEIGHTS_0
+    {kUv1Location, kUv1Binding, VertexFormat::Float2, 0, 8, false},          // TEXCOORD_1
 };
 
 } // namespace rtr::gfx

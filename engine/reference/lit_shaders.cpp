@@ -124,7 +124,10 @@ void LitVertexStage::run(uint32_t vertexIndex, uint32_t instanceIndex, ClipVerte
   }
   if (b_.variant.shadingFrequency != 1 || b_.variant.textures != 0)
     put(out.varyings, kLitWorldPosition, vec3(world));
-  if (b_.variant.textures != 0) put(out.varyings, kLitUV, vec4(in.uv0, in.uv0));
+  if (b_.variant.textures != 0) {
+    const bool second = b_.variant.uvSets == 2 && vertexIndex < b_.uv1.size();
+    put(out.varyings, kLitUV, vec4(in.uv0, second ? b_.uv1[vertexIndex] : in.uv0));
+  }
 }
 
 // shaders/lit_flat.geom.glsl

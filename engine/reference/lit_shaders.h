@@ -32,6 +32,7 @@ struct LitBindings {
   std::span<const gfx::Vertex> vertices;
   std::span<const glm::u16vec4> joints;         // JOINTS_0 (read when variant.skinning != 0)
   std::span<const glm::vec4> weights;           // WEIGHTS_0
+  std::span<const glm::vec2> uv1;               // TEXCOORD_1 (read when variant.uvSets == 2)
   std::span<const gfx::InstanceData> instances; // indexed by gl_InstanceIndex
   const gfx::GpuFrame* frame = nullptr;
   std::span<const gfx::GpuLight> lights; // variant.lightCount of them

@@ -86,12 +86,14 @@ Quad4 sampleSummedArea(const LitBindings& b, const Quad2& st) {
   const vec2 half = 0.5f * glm::max(vec2(du.x + dv.x, du.y + dv.y) * size, vec2(1.0f));
   Quad4 out;
   for (int i = 0; i < 4; ++i) {
-    const vec2 lo = st[i] * size - half, hi = st[i] * size + half;
+    const vec2 lo = glm::clamp(st[i] * size - half, vec2(0.0f), size);
+    const vec2 hi = glm::clamp(st[i] * size + half, vec2(0.0f), size);
+    const float area = std::max((hi.x - lo.x) * (hi.y - lo.y), 1e-6f);
     const auto at = [&](vec2 corner) {
       return sampleLod(t.sampler, *t.texture, (corner - 0.5f) * inv, 0.0f);
     };
-    out[i] = shading::rtrSummedAreaMean(at(hi), at(vec2(lo.x, hi.y)), at(vec2(hi.x, lo.y)), at(lo),
-                                        4.0f * half.x * half.y);
+    out[i] = shading::rtrSummedAreaMean(at(hi), at(vec2(lo.x, hi.y)), at(vec2(hi.x, lo.y)), at(lo), area) +
+             b.textureBlock->tableOffset;
   }
   return out;
 }

@@ -77,6 +77,7 @@ private:
     b.vertices = mesh.vertices;
     b.joints = mesh.joints;
     b.weights = mesh.weights;
+    b.uv1 = mesh.uv1;
     b.instances = plan_.instances;
     b.frame = &plan_.frame;
     b.lights = plan_.lights;

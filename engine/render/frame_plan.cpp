@@ -50,6 +50,21 @@ bool hasVertexColors(const scene::Mesh& mesh) {
   return false;
 }
 
+// Some sampled slot reads TEXCOORD_1 (a projected base colour reads no UV set).
+bool readsSecondUvSet(const scene::Material& m, const TextureSet& t) {
+  for (int s = 0; s < scene::kTextureSlots; ++s) {
+    const bool projected = s == int(scene::TextureSlotId::BaseColor) && t.projector != 0;
+    if ((t.bits & (1 << s)) && !projected && m.textures[size_t(s)].texCoord == 1) return true;
+  }
+  return false;
+}
+
+// Without a uv1 array (or with one of the wrong length) TEXCOORD_1 reads as TEXCOORD_0 (scene::Mesh::uv1),
+// which the one-set variant does by itself.
+bool hasSecondUvSet(const scene::Mesh& mesh) {
+  return !mesh.uv1.empty() && mesh.uv1.size() == mesh.vertices.size();
+}
+
 std::string effectFor(const scene::Material& m) {
   const bool builtin = m.effect == "lit" || m.effect == "unlit";
   if (builtin) return m.shading == scene::ShadingFrequency::Flat ? "lit-flat" : "lit";
@@ -114,7 +129,9 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.variant.vertexColor = meshColors[object.mesh];
     d.variant.lightCount = int(plan.lights.size());
     d.variant.alphaMask = m.alphaMode == scene::AlphaMode::Mask;
-    d.variant.alphaBlend = m.alphaMode == scene::AlphaMode::Blend;
+    // Blend and alpha-to-coverage pipelines read the pixel's alpha: the shader writes it.
+    d.variant.alphaBlend =
+        m.alphaMode == scene::AlphaMode::Blend || m.alphaMode == scene::AlphaMode::Coverage;
     d.variant.doubleSided = m.doubleSided;
     d.variant.unlit = m.unlit || m.effect == "unlit";
     d.variant.orthographic = plan.camera.orthographic;
@@ -131,6 +148,7 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
       d.variant.textures = t.bits;
       d.variant.projector = t.projector;
       d.variant.textureFilter = t.filter;
+      d.variant.uvSets = readsSecondUvSet(m, t) && hasSecondUvSet(scene.meshes[object.mesh]) ? 2 : 1;
     }
     auto deform = deformation.add(object);
     if (!deform) return deform.error();
@@ -144,6 +162,8 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
     d.desc = *state;
     d.desc.inputAssembly.topology = scene.meshes[object.mesh].topology;
     if (m.doubleSided) d.desc.raster.cull = gfx::CullMode::None;
+    if (m.alphaMode == scene::AlphaMode::Coverage)
+      d.desc.multisample.alphaToCoverage = d.desc.multisample.alphaToOne = true; // stored alpha 1, as opaque
     if (m.alphaMode == scene::AlphaMode::Blend) {
       d.desc.blend.targets[0] = gfx::blendOver();
       d.desc.depthStencil.depthWrite = false; // blended surfaces are tested against, never hide, what follows

@@ -39,6 +39,8 @@ Result<TextureSet> textureSetFor(const scene::Scene& scene, const scene::Materia
     set.sampler[size_t(binding)] = slot.sampler;
     set.bits |= 1 << s;
     if (s == int(scene::TextureSlotId::BaseColor))
+      set.block.tableOffset = scene.textures[size_t(slot.texture)].tableOffset;
+    if (s == int(scene::TextureSlotId::BaseColor))
       set.block.size = glm::vec4(float(image.width), float(image.height), 1.0f / float(image.width),
                                  1.0f / float(image.height));
   }

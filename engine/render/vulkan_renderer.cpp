@@ -31,12 +31,13 @@ struct PipelineKey {
 };
 
 // A mesh on the GPU: one buffer holding each attribute as its own array (the vertex streams of
-// gfx/vertex.h, bindings 0..3, and for meshes with joints the skinning streams of bindings 5, 6), and the
-// index buffer.
+// gfx/vertex.h, bindings 0..3, for meshes with joints the skinning streams of bindings 5, 6, and for meshes
+// with TEXCOORD_1 the uv1 stream of binding 7), and the index buffer.
 struct MeshBuffers {
   vk::UniqueBuffer vertices, indices;
   VkDeviceSize streamOffset[4] = {};
   VkDeviceSize skinOffset[2] = {}; // joints, weights
+  VkDeviceSize uv1Offset = 0;      // binding 7: uv1, or uv0 (streamOffset[3]) for a mesh without it
   bool skinStreams = false;
   uint32_t vertexCount = 0, indexCount = 0;
   VkIndexType indexType = VK_INDEX_TYPE_UINT32;
@@ -170,7 +171,7 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
   std::memcpy(constants, &draw.variant, sizeof constants);
   for (int id = 0; id < kShaderVariantConstants; ++id)
     info.specialization.push_back({uint32_t(id), constants[id]});
-  info.vertexInput = vk::meshVertexInput(e.vertex, draw.variant.skinning != 0);
+  info.vertexInput = vk::meshVertexInput(e.vertex, draw.variant.skinning != 0, draw.variant.uvSets == 2);
   info.desc = draw.desc;
   info.layout = layout_.pipeline.get();
   auto p = vk::createGraphicsPipeline(*ctx_, info);
@@ -189,9 +190,11 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
     b.vertexCount = uint32_t(n);
     b.indexCount = uint32_t(m.indices.size());
     if (n == 0) continue;
-    // Interleaved records -> one array per attribute (positions, normals, colours, uv0, and for skinned
-    // meshes joints and weights), in one buffer. Every stream starts at a multiple of 4 bytes.
+    // Interleaved records -> one array per attribute (positions, normals, colours, uv0, for skinned
+    // meshes joints and weights, and uv1 when the mesh has it), in one buffer. Every stream starts at a
+    // multiple of 4 bytes.
     b.skinStreams = m.joints.size() == n && m.weights.size() == n;
+    const bool uv1 = m.uv1.size() == n;
     const VkDeviceSize sizes[4] = {12, 12, 16, 8};
     VkDeviceSize offset = 0;
     for (int s = 0; s < 4; ++s) {
@@ -203,6 +206,8 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
       b.skinOffset[1] = offset + 8 * n;
       offset += 24 * n;
     }
+    b.uv1Offset = uv1 ? offset : b.streamOffset[3];
+    if (uv1) offset += 8 * n;
     std::vector<uint8_t> soa(offset);
     for (size_t v = 0; v < n; ++v) {
       const gfx::Vertex& x = m.vertices[v];
@@ -216,6 +221,8 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
       std::memcpy(&soa[b.skinOffset[0]], m.joints.data(), 8 * n);
       std::memcpy(&soa[b.skinOffset[1]], m.weights.data(), 16 * n);
     }
+    static_assert(sizeof(glm::vec2) == 8);
+    if (uv1) std::memcpy(&soa[b.uv1Offset], m.uv1.data(), 8 * n);
     b.vertices = vk::makeDeviceBuffer(*ctx_, soa.data(), soa.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                       "mesh '" + m.name + "' vertex streams");
     if (m.indices.empty()) continue;
@@ -408,6 +415,7 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
       const VkBuffer buffers[4] = {mesh.vertices->buffer, mesh.vertices->buffer, mesh.vertices->buffer,
                                    mesh.vertices->buffer};
       vkCmdBindVertexBuffers(cmd, 0, 4, buffers, mesh.streamOffset);
+      vkCmdBindVertexBuffers(cmd, gfx::kUv1Binding, 1, buffers, &mesh.uv1Offset);
       if (mesh.indexCount) vkCmdBindIndexBuffer(cmd, mesh.indices->buffer, 0, mesh.indexType);
       boundMesh = d.mesh;
     }

@@ -51,8 +51,10 @@ enum class ShadingFrequency : uint8_t {
   Count
 };
 
-// glTF's alpha modes (note §5.7): opaque, cutout by threshold (discard), or blended with "over".
-enum class AlphaMode : uint8_t { Opaque, Mask, Blend, Count };
+// glTF's alpha modes (note §5.7): opaque, cutout by threshold (discard), or blended with "over"; and
+// alpha to coverage (rtr scene files only): the pixel's alpha becomes the fraction of its MSAA samples
+// covered, an order-independent cutout with soft edges (at 1 sample it is a threshold at alpha 0.5).
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend, Coverage, Count };
 
 // A texture (note §6): texel data with its mip chain. Both backends sample the same bytes, every level.
 // How the levels beyond 0 are made: already in `image` (CPU filter, chosen when the texture was read), or
@@ -64,6 +66,9 @@ struct Texture {
   std::string name;
   TextureImage image; // layers: 1 (2D), 6 (cube, faces +X -X +Y -Y +Z -Z), n (2D array)
   MipSource mips = MipSource::Image;
+  // Summed-area tables (TextureFilter::SummedArea): the value subtracted from every texel before summing
+  // (the source's mean, so the partial sums stay small and keep their precision); the filter adds it back.
+  glm::vec4 tableOffset{0.0f};
 };
 
 // The texture units of the built-in lit effect. BaseColor and Emissive hold sRGB colour data, the others

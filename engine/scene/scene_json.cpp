@@ -17,7 +17,7 @@ using json::Value;
 namespace {
 
 const char* const kShadingNames[] = {"flat", "gouraud", "phong"};
-const char* const kAlphaModeNames[] = {"opaque", "mask", "blend"};
+const char* const kAlphaModeNames[] = {"opaque", "mask", "blend", "coverage"};
 static_assert(std::size(kShadingNames) == size_t(ShadingFrequency::Count));
 static_assert(std::size(kAlphaModeNames) == size_t(AlphaMode::Count));
 

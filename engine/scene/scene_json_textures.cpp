@@ -238,7 +238,10 @@ bool readSat(const ObjectReader& o, SceneBuild& build, Texture& t) {
   }
   const TextureImage& from = build.scene.textures[size_t(it->second)].image;
   if (from.layers != 1) return src->fail("texture '" + name + "' is not a 2D texture");
-  auto sat = procedural::summedAreaTable(from);
+  // Zero-mean sums: a table of the raw values would carry entries up to width x height, whose float32
+  // rounding, differenced by the filter, shows as noise (and as backend differences) in small boxes.
+  t.tableOffset = procedural::imageMean(from);
+  auto sat = procedural::summedAreaTable(from, t.tableOffset);
   if (!sat) return src->fail(sat.error().message);
   t.image = std::move(*sat);
   t.mips = MipSource::None;

@@ -30,15 +30,17 @@ bool usesDualSource(gfx::BlendFactor f) {
 
 } // namespace
 
-VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh) {
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh, bool twoUvSets) {
   const std::set<uint32_t> used = spirvInputLocations(vertexSpirv);
   VertexInput in;
   std::set<uint32_t> bindings;
   for (const auto& st : gfx::kVertexStreams) {
     if (!used.count(st.location)) continue;
     in.attributes.push_back({st.location, st.binding, toVk(kVertexFormat, st.format), st.offset});
+    // Streams the variant declares but never reads: one element for every vertex (no per-vertex fetch).
     const bool skinStream = st.binding == gfx::kJointsBinding || st.binding == gfx::kWeightsBinding;
-    const uint32_t stride = skinStream && !skinnedMesh ? 0 : st.stride;
+    const bool unread = (skinStream && !skinnedMesh) || (st.binding == gfx::kUv1Binding && !twoUvSets);
+    const uint32_t stride = unread ? 0 : st.stride;
     if (bindings.insert(st.binding).second)
       in.bindings.push_back(
           {st.binding, stride, st.perInstance ? VK_VERTEX_INPUT_RATE_INSTANCE : VK_VERTEX_INPUT_RATE_VERTEX});

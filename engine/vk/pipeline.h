@@ -33,8 +33,10 @@ struct VertexInput {
 // each binding appears once, and only if one of its locations is used. Without `skinnedMesh` the joint
 // and weight streams (bindings 5, 6) get stride 0: every vertex reads element 0 of whatever is bound there
 // (the renderer binds a small zeroed buffer), so an unskinned draw of a shader declaring them fetches
-// nothing per vertex and still provides every declared input, as Vulkan requires.
-VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh = false);
+// nothing per vertex and still provides every declared input, as Vulkan requires. Likewise without
+// `twoUvSets` (ShaderVariant::uvSets == 1) the TEXCOORD_1 stream (binding 7) gets stride 0.
+VertexInput meshVertexInput(std::span<const uint32_t> vertexSpirv, bool skinnedMesh = false,
+                            bool twoUvSets = false);
 
 struct GraphicsPipelineInfo {
   std::vector<ShaderStage> stages;

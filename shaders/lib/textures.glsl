@@ -20,6 +20,7 @@ layout(set = 1, binding = 6, std140) uniform TextureBlock {
   TextureSlotData slot[5];
   mat4 projector; // world -> projector space
   vec4 size;      // base colour level 0: xy size in texels, zw 1 / size
+  vec4 tableOffset; // summed-area table: the mean subtracted from every texel before summing
 } textures;
 
 const int kBaseColorSlot = 0, kEmissiveSlot = 1, kOcclusionSlot = 2, kNormalSlot = 3, kDetailSlot = 4;
@@ -64,13 +65,17 @@ vec4 rtrSampleBicubic(vec2 uv) {
 vec4 rtrSampleSummedArea(vec2 uv) {
   vec2 du = abs(dFdx(uv)), dv = abs(dFdy(uv));
   vec2 halfSize = 0.5 * max(vec2(du.x + dv.x, du.y + dv.y) * textures.size.xy, vec2(1.0));
-  vec2 lo = uv * textures.size.xy - halfSize, hi = uv * textures.size.xy + halfSize;
-  // The table value of all texels below a texel-space corner c lives at the centre of texel c - 1.
+  // The box is clipped to the texture (a table does not repeat): its corners lie in [0, size], and the
+  // table value of all texels below a texel-space corner c lives at the centre of texel c - 1 (corner 0
+  // reads the sampler's transparent-black border: the empty sum).
+  vec2 lo = clamp(uv * textures.size.xy - halfSize, vec2(0.0), textures.size.xy);
+  vec2 hi = clamp(uv * textures.size.xy + halfSize, vec2(0.0), textures.size.xy);
   vec4 s11 = textureLod(rtrBaseColorTexture, (hi - 0.5) * textures.size.zw, 0.0);
   vec4 s01 = textureLod(rtrBaseColorTexture, (vec2(lo.x, hi.y) - 0.5) * textures.size.zw, 0.0);
   vec4 s10 = textureLod(rtrBaseColorTexture, (vec2(hi.x, lo.y) - 0.5) * textures.size.zw, 0.0);
   vec4 s00 = textureLod(rtrBaseColorTexture, (lo - 0.5) * textures.size.zw, 0.0);
-  return rtrSummedAreaMean(s11, s01, s10, s00, 4.0 * halfSize.x * halfSize.y);
+  float area = max((hi.x - lo.x) * (hi.y - lo.y), 1e-6);
+  return rtrSummedAreaMean(s11, s01, s10, s00, area) + textures.tableOffset;
 }
 
 // The base colour texel with the material's projector and filter.

@@ -2,10 +2,12 @@
 // ../shared/gltf-samples rendered by the Vulkan backend (lavapipe, under validation) and by the CPU
 // reference backend, and compared with the comparison code of `rtr diff`.
 //
-// Rules (from the issue):
-// - 1 sample: colours within 2/255 per channel on >= 99.9 % of pixels; and coverage equal: a pixel that
-//   one backend leaves at the clear colour the other must leave too (coverage differences are listed by
-//   position). The clear colour is magenta, which no lit surface in these scenes produces.
+// Rules (issues 3 and 5; crossBackendRule in support/golden.h):
+// - 1 sample: colours within 2/255 per channel on >= 99.9 % of pixels (texture scenes with trilinear or
+//   anisotropic minification, or alpha-filtered edges: 4/255 on >= 99.5 %); and coverage equal: a pixel
+//   that one backend leaves at the clear colour the other must leave too (coverage differences are listed
+//   by position), except where a texture's alpha decides coverage. The clear colour is magenta, which no
+//   lit surface in these scenes produces.
 // - 4 samples: at most 0.1 % of pixels over 8/255.
 // Scenes that only the Vulkan backend can draw (effects with their own shaders: the CPU has C++ twins of
 // the built-in shaders only) are checked to fail on the CPU with one clear line instead.
@@ -58,7 +60,9 @@ std::vector<Case> cases() {
   std::vector<Case> out;
   for (const char* s :
        {"default", "shading-frequencies", "projection-ortho", "projection-perspective", "alpha-modes",
-        "lights", "skinning", "gimbal-lock", "slerp-path", "instancing", "morph"})
+        "lights", "skinning", "gimbal-lock", "slerp-path", "instancing", "morph", "texture-corresponders",
+        "texture-projectors", "texture-magnification", "texture-minification", "texture-mip-levels",
+        "texture-summed-area", "texture-cutout", "gamma"})
     out.push_back({s, fs::path("assets/scenes") / (std::string(s) + ".json"), false});
   for (const char* m :
        {"Triangle", "TriangleWithoutIndices", "SimpleMeshes", "BoxVertexColors", "OrientationTest", "Cameras",
@@ -112,11 +116,10 @@ TEST_P(CrossBackend, CpuMatchesVulkan) {
   ASSERT_FALSE(looksBlank(*vk, 0.02)) << "the Vulkan image is one flat colour";
 
   const std::string label = p.c.name + (p.samples == 4 ? "-msaa4" : "");
-  GoldenRule rule;
-  if (p.samples == 4) rule = {8.0 / 255, 0.001};
+  const GoldenRule rule = crossBackendRule(p.c.name, p.samples);
   auto match = imagesMatch(*vk, *cpu, "cross/" + label, rule);
   EXPECT_TRUE(match);
-  if (p.samples == 1) {
+  if (p.samples == 1 && !(!p.c.shared && alphaDecidesCoverage(p.c.name))) {
     const auto diff = coverageDifferences(*vk, *cpu);
     std::ostringstream list;
     for (const auto& d : diff) list << " (" << d << ")";

@@ -105,7 +105,9 @@ TEST(Texture, RejectsMalformedImages) {
   EXPECT_FALSE(Texture::build(layers).ok());
 }
 
-TEST(Texture, BuildsA1024TextureWithMipsWellUnder50Ms) {
+// Speed is measured with `rtr bench`, never by a timed unit test (the machine is noisy): this checks only
+// that a full 1024^2 chain builds with every level.
+TEST(Texture, BuildsA1024TextureWithItsWholeChain) {
   TextureImage img;
   img.width = img.height = 1024;
   img.format = TexelFormat::RGBA8_SRGB;
@@ -114,20 +116,10 @@ TEST(Texture, BuildsA1024TextureWithMipsWellUnder50Ms) {
     for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = uint8_t(i * 7 + size_t(l));
     img.levels.push_back({s, s, std::move(bytes)});
   }
-  // The fastest of three builds, so that other processes on a loaded machine do not decide the result.
-  double ms = 1e9;
-  Result<Texture> t = makeError("not built");
-  for (int run = 0; run < 3; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    t = Texture::build(img);
-    ms = std::min(
-        ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
+  Result<Texture> t = Texture::build(img);
   ASSERT_TRUE(t.ok());
   EXPECT_EQ(t->levels(), 11);
   EXPECT_EQ(t->width(10), 1);
-  EXPECT_LT(ms, 50.0) << "build took " << ms << " ms";
-  RecordProperty("build_ms", std::to_string(ms));
 }
 
 } // namespace

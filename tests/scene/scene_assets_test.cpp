@@ -3,6 +3,7 @@
 #include "scene/load.h"
 #include "support/paths.h"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <set>
 
@@ -40,7 +41,11 @@ TEST(SceneAssets, EverySceneLoadsAndIsConsistent) {
       EXPECT_FALSE(m.indices.empty());
       EXPECT_LE(m.vertices.size(), 20000u) << m.name << ": scenes stay small and fast";
     }
-    EXPECT_FALSE(s.lights.empty());
+    // Lit scenes place their lights (the default light is a fallback, not a design); scenes of unlit
+    // materials only (texture and gamma demonstrations drawn 1:1) need none.
+    const bool lit =
+        std::any_of(s.materials.begin(), s.materials.end(), [](const Material& m) { return !m.unlit; });
+    if (lit) EXPECT_FALSE(s.lights.empty());
     EXPECT_TRUE(s.warnings.empty());
   }
   EXPECT_GE(count, 6);

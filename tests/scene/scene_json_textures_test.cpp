@@ -193,10 +193,16 @@ TEST(SceneJsonTextures, SummedAreaTableOfAnotherTexture) {
   EXPECT_EQ(sat.mips, MipSource::None);
   EXPECT_EQ(sat.image.format, TexelFormat::RGBA32_SFLOAT);
   ASSERT_EQ(sat.image.levels.size(), 1u);
-  float last[4];
+  // Zero-mean sums (the source's mean is subtracted, and kept for the filter to add back): half the
+  // texels are white (1), half black, so the mean is 0.5 and the whole table sums to 0; alpha is 1
+  // everywhere.
+  EXPECT_EQ(sat.tableOffset, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f));
+  float last[4], first[4];
   std::memcpy(last, sat.image.levels[0].bytes.data() + (64 * 64 - 1) * 16, 16);
-  EXPECT_EQ(last[0], 64.0f * 64.0f / 2.0f); // half the texels are white (1), half black
-  EXPECT_EQ(last[3], 64.0f * 64.0f);
+  std::memcpy(first, sat.image.levels[0].bytes.data(), 16);
+  EXPECT_EQ(last[0], 0.0f);
+  EXPECT_EQ(last[3], 0.0f);
+  EXPECT_EQ(first[0] + sat.tableOffset.r, 1.0f); // texel (0, 0) of the checker is white
 }
 
 TEST(SceneJsonTextures, Errors) {

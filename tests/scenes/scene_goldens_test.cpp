@@ -10,12 +10,26 @@
 namespace rtr::test {
 namespace {
 
-const std::vector<std::string> kScenes = {"default",          "shading-frequencies",
-                                          "projection-ortho", "projection-perspective",
-                                          "alpha-modes",      "lights",
-                                          "custom-effect",    "skinning",
-                                          "gimbal-lock",      "slerp-path",
-                                          "instancing",       "morph"};
+const std::vector<std::string> kScenes = {"default",
+                                          "shading-frequencies",
+                                          "projection-ortho",
+                                          "projection-perspective",
+                                          "alpha-modes",
+                                          "lights",
+                                          "custom-effect",
+                                          "skinning",
+                                          "gimbal-lock",
+                                          "slerp-path",
+                                          "instancing",
+                                          "morph",
+                                          "texture-corresponders",
+                                          "texture-projectors",
+                                          "texture-magnification",
+                                          "texture-minification",
+                                          "texture-mip-levels",
+                                          "texture-summed-area",
+                                          "texture-cutout",
+                                          "gamma"};
 
 struct GoldenCase {
   std::string scene;
@@ -37,7 +51,7 @@ TEST_P(SceneGolden, MatchesGolden) {
   }
   auto golden = readImage(sourceDir() / "tests" / "golden" / "scenes" / (name + ".png"));
   ASSERT_TRUE(golden.ok()) << golden.error().message;
-  EXPECT_TRUE(imagesMatch(*golden, image, "cpu/scenes/" + name, {}));
+  EXPECT_TRUE(imagesMatch(*golden, image, "cpu/scenes/" + name, crossBackendRule(name, 1)));
 }
 
 std::vector<GoldenCase> goldenCases() {
@@ -52,6 +66,51 @@ std::vector<GoldenCase> goldenCases() {
 INSTANTIATE_TEST_SUITE_P(Assets, SceneGolden, ::testing::ValuesIn(goldenCases()),
                          [](const ::testing::TestParamInfo<GoldenCase>& i) {
                            std::string n = i.param.scene + "_" + backendName(i.param.backend);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// Scenes whose point needs another target than the default sRGB, 1 sample: the gamma demonstration on a
+// UNORM target (non-linear blending, note §5.8) and alpha to coverage at 4 samples. Both backends.
+struct VariantCase {
+  std::string scene, golden;
+  int samples;
+  gfx::ColorFormat format;
+  render::Backend backend;
+};
+
+class SceneVariantGolden : public RenderFixture, public ::testing::WithParamInterface<VariantCase> {
+protected:
+  render::Backend backend() const override { return GetParam().backend; }
+};
+
+TEST_P(SceneVariantGolden, MatchesGolden) {
+  const VariantCase& c = GetParam();
+  render::FrameOptions f = smallFrame(c.samples);
+  f.format = c.format;
+  Image image = renderOk(loadAsset("scenes/" + c.scene + ".json"), f);
+  if (backend() == render::Backend::Vulkan) {
+    EXPECT_TRUE(matchesGolden(image, "scenes/" + c.golden, {}, provenance()));
+    return;
+  }
+  auto golden = readImage(sourceDir() / "tests" / "golden" / "scenes" / (c.golden + ".png"));
+  ASSERT_TRUE(golden.ok()) << golden.error().message;
+  EXPECT_TRUE(imagesMatch(*golden, image, "cpu/scenes/" + c.golden, crossBackendRule(c.scene, c.samples)));
+}
+
+std::vector<VariantCase> variantCases() {
+  std::vector<VariantCase> out;
+  for (const render::Backend b : {render::Backend::Vulkan, render::Backend::Cpu}) {
+    out.push_back({"gamma", "gamma-unorm", 1, gfx::ColorFormat::RGBA8_UNORM, b});
+    out.push_back({"texture-cutout", "texture-cutout-msaa4", 4, gfx::ColorFormat::RGBA8_SRGB, b});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Assets, SceneVariantGolden, ::testing::ValuesIn(variantCases()),
+                         [](const ::testing::TestParamInfo<VariantCase>& i) {
+                           std::string n = i.param.golden + "_" + backendName(i.param.backend);
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;

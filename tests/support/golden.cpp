@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <system_error>
 
 namespace rtr::test {
@@ -118,6 +119,23 @@ std::string writeOutput(const fs::path& path, const Image& image) {
   if (pass) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << label << " differs: " << formatDiffStats(*stats)
                                        << " (allowed share over " << rule.maxShareOver * 100.0 << "%)";
+}
+
+GoldenRule crossBackendRule(const std::string& scene, int samples) {
+  if (samples == 4) return {8.0 / 255, 0.001};
+  static const std::set<std::string> filtered = {"texture-projectors",
+                                                 "texture-magnification",
+                                                 "texture-minification",
+                                                 "texture-mip-levels",
+                                                 "texture-summed-area",
+                                                 "texture-cutout",
+                                                 "gamma"};
+  if (filtered.count(scene)) return {4.0 / 255, 0.005};
+  return {};
+}
+
+bool alphaDecidesCoverage(const std::string& scene) {
+  return scene == "texture-magnification" || scene == "texture-cutout" || scene == "gamma";
 }
 
 } // namespace rtr::test

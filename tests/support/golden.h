@@ -31,4 +31,16 @@ struct GoldenRule {
 ::testing::AssertionResult imagesMatch(const rtr::Image& expected, const rtr::Image& actual,
                                        const std::string& label, const GoldenRule& rule = {});
 
+// The CPU-vs-Vulkan rule for the demo scene `scene` (assets/scenes/<scene>.json) at `samples`, shared by
+// the cross-backend suite and the scene goldens' CPU check (issues 3 and 5):
+// - 4 samples: at most 0.1 % of pixels over 8/255;
+// - 1 sample: <= 2/255 on >= 99.9 % of pixels, except scenes with trilinear or anisotropic minification,
+//   or with edges drawn from a filtered alpha or distance field (their coverage ramps amplify the
+//   backends' 8-bit filter rounding): <= 4/255 on >= 99.5 %.
+GoldenRule crossBackendRule(const std::string& scene, int samples);
+// Scenes whose coverage depends on a texture's alpha (discard, alpha to coverage, distance-field
+// blending): a pixel at the clear colour on one backend may be a level off it on the other, so the
+// cross-backend suite does not require exactly equal coverage there (the colour rule still bounds them).
+bool alphaDecidesCoverage(const std::string& scene);
+
 } // namespace rtr::test

@@ -22,8 +22,8 @@ TEST(SpirvInputs, BuiltinLitVertexShaderReadsPositionNormalColourAndInstanceStre
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u) << "built-in lit.vert.glsl is missing";
   // Attributes 0..3 (position, normal, colour, TEXCOORD_0), the model matrix (mat4: locations 4..7), the
-  // normal matrix (mat3: 8..10), and the skinning streams JOINTS_0 (11) and WEIGHTS_0 (12).
-  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
+  // normal matrix (mat3: 8..10), the skinning streams JOINTS_0 (11) and WEIGHTS_0 (12), and TEXCOORD_1 (13).
+  EXPECT_EQ(spirvInputLocations(words), (Locations{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
 }
 
 TEST(SpirvInputs, OutputsAndBuiltinsAreNotInputs) {
@@ -132,7 +132,7 @@ TEST(SpirvInputsDeathTest, TheGuardPageFaultsOnTheFirstWordPastTheEnd) {
 TEST(SpirvInputs, EveryTruncationOfTheBuiltinShaderStaysInBounds) {
   const auto words = shaders::builtinSpirv("lit.vert.glsl");
   ASSERT_GT(words.size(), 5u);
-  const Locations full = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  const Locations full = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13};
   for (size_t n = 0; n <= words.size(); ++n) {
     GuardedWords g(words.first(n));
     ASSERT_TRUE(g.ok());
