@@ -10,6 +10,7 @@
 
 #include "core/image_convert.h"
 #include "core/oiio_message.h"
+#include "core/png_check.h"
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
@@ -162,6 +163,9 @@ void expandToRgba(const std::vector<T>& src, int channels, int alphaChannel, T o
 }
 
 Result<Image> readWithOiio(const fs::path& path) {
+  // A broken PNG would make libpng print a line of its own (core/png_check.h); it is refused here first.
+  auto png = checkPngFile(path);
+  if (!png) return readError(path, png.error().message);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // keep the file's values; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);

@@ -7,6 +7,7 @@
 
 #include "core/image_convert.h"
 #include "core/oiio_message.h"
+#include "core/png_check.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/filter.h>
@@ -112,7 +113,20 @@ Result<TextureImage> readOpened(OIIO::ImageInput& in, const std::string& name, C
   return t;
 }
 
+// A PNG's size against the caller's maximum, from its IHDR (the same line readOpened gives).
+Result<void> checkPngSize(const PngHeader& h, const std::string& name, int maxDimension) {
+  if (h.width > uint32_t(maxDimension) || h.height > uint32_t(maxDimension))
+    return loadError(name, std::to_string(h.width) + "x" + std::to_string(h.height) +
+                               " exceeds the maximum texture size " + std::to_string(maxDimension));
+  return {};
+}
+
 Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
+  // PNGs are checked before libpng sees them, which would print its own line for a broken one
+  // (core/png_check.h); files of other formats go straight to OpenImageIO.
+  auto png = checkPngFile(path);
+  if (!png) return loadError(path, png.error().message);
+  if (png->isPng) RTR_TRY(checkPngSize(png->header, path.string(), maxDimension));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);
@@ -138,6 +152,11 @@ std::string formatHint(const uint8_t* b, size_t n) {
 
 Result<TextureImage> readMemory(const uint8_t* bytes, size_t size, const std::string& name,
                                 ColorSpace colorSpace, int maxDimension) {
+  if (isPng(bytes, size)) { // as for files (readTexture)
+    auto png = checkPng(bytes, size);
+    if (!png) return loadError(name, png.error().message);
+    RTR_TRY(checkPngSize(*png, name, maxDimension));
+  }
   OIIO::Filesystem::IOMemReader proxy(bytes, size);
   void* proxyPointer = &proxy;
   OIIO::ImageSpec config;

@@ -173,9 +173,49 @@ Result<void> checkImageViews(const std::string& file, const json& root) {
     const uint64_t offset = unsignedOr(view, "byteOffset", 0),
                    length = unsignedOr(view, "byteLength", UINT64_MAX);
     const uint64_t size = unsignedOr((*buffers)[size_t(b)], "byteLength", 0);
-    if (offset > size || length > size - offset)
-      return contentError(file, "$.bufferViews[" + std::to_string(v) + "]",
-                          "byteOffset + byteLength exceeds the byteLength of buffer " + std::to_string(b));
+    if (offset > size || length > size - offset) // named from the image, which is what the reader looks for
+      return contentError(
+          file, where,
+          "bufferView " + std::to_string(v) + " out of range ($.bufferViews[" + std::to_string(v) +
+              "]: byteOffset " + std::to_string(offset) + " + byteLength " +
+              (length == UINT64_MAX ? std::string("(missing)") : std::to_string(length)) +
+              " exceeds the byteLength " + std::to_string(size) + " of buffer " + std::to_string(b) + ")");
+  }
+  return {};
+}
+
+// Image data: URIs, checked like buffer URIs so that a bad one is named by its JSON path (tinygltf says
+// only "Failed to decode 'uri' for image[i]", and takes a data URI of a media type it does not know for a
+// file name). glTF 2.0 images are PNG or JPEG (§3.8.2 "Images"), so the media type is image/png or
+// image/jpeg; application/octet-stream is also accepted (some exporters write it; the bytes' signature
+// then decides, in gltf_texture.cpp). The data must be strict base64 and not empty.
+Result<void> checkImageUris(const std::string& file, const json& root) {
+  const auto images = root.find("images");
+  if (images == root.end() || !images->is_array()) return {};
+  for (size_t i = 0; i < images->size(); ++i) {
+    const json& image = (*images)[i];
+    if (!image.is_object()) continue;
+    const auto uri = image.find("uri");
+    if (uri == image.end() || !uri->is_string()) continue;
+    const std::string& text = uri->get_ref<const std::string&>();
+    if (text.rfind("data:", 0) != 0) continue;
+    const std::string where = "$.images[" + std::to_string(i) + "].uri";
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos) return contentError(file, where, "malformed data URI (no ',')");
+    const std::string header = text.substr(5, comma - 5);
+    const size_t semicolon = header.find(';');
+    const std::string type = header.substr(0, semicolon);
+    if (type != "image/png" && type != "image/jpeg" && type != "application/octet-stream")
+      return contentError(file, where,
+                          "unsupported image type '" + oneLine(type, 60) +
+                              "' (glTF images are image/png or image/jpeg)");
+    if (semicolon == std::string::npos || header.substr(semicolon) != ";base64")
+      return contentError(file, where,
+                          "unsupported data URI 'data:" + oneLine(header, 60) + "' (expected data:" + type +
+                              ";base64)");
+    auto length = base64Length(file, where, std::string_view(text).substr(comma + 1));
+    RTR_TRY(length);
+    if (*length == 0) return contentError(file, where, "the data URI holds no bytes");
   }
   return {};
 }
@@ -288,6 +328,7 @@ Result<void> preflight(const std::string& file, const Container& c, const std::s
     for (size_t i = 0; i < buffers->size(); ++i) RTR_TRY(checkBuffer(file, c, (*buffers)[i], i, baseDir));
   }
   RTR_TRY(checkImageViews(file, root));
+  RTR_TRY(checkImageUris(file, root));
   return checkAnimations(file, root);
 }
 

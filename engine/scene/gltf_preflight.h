@@ -9,6 +9,8 @@
 //    an external file must exist, be a regular file and be exactly byteLength bytes long (tinygltf's
 //    rule); a buffer without uri is only allowed as the first buffer of a .glb, whose BIN chunk must hold
 //    byteLength bytes;
+//  - images: a bufferView must lie inside its buffer (named from $.images[i].bufferView); a data: URI must be
+//    image/png, image/jpeg (or application/octet-stream) with strict, non-empty base64;
 //  - animations: non-empty channels and samplers; every channel has a sampler index and a target with a
 //    node index and a path string; every sampler has input and output accessor indices (tinygltf would
 //    drop such channels silently, shifting the indices of later ones).

@@ -126,6 +126,16 @@ bool readProcedural(const Value& v, ColorSpace cs, bool colorSpaceGiven, Texture
   return true;
 }
 
+// The face that loadCubeMap's error is about: its errors start with the offending face's path and a colon
+// (core/cube_map.h), and it loads and compares the faces in order, so the first face whose path starts the
+// message is the one (a file given for two faces fails, or differs, first at the earlier one). -1 when
+// none matches (the error is then the whole array's).
+int failedFace(const std::string& message, const std::array<std::filesystem::path, kCubeFaces>& paths) {
+  for (size_t i = 0; i < paths.size(); ++i)
+    if (message.rfind(paths[i].string() + ": ", 0) == 0) return int(i);
+  return -1;
+}
+
 // "cube": six face files (+X, -X, +Y, -Y, +Z, -Z), or "equirect" with an optional "face_size".
 bool readCube(const ObjectReader& o, const SceneBuild& build, ColorSpace cs, TextureImage& out) {
   if (auto c = o.get("cube")) {
@@ -140,7 +150,10 @@ bool readCube(const ObjectReader& o, const SceneBuild& build, ColorSpace cs, Tex
       paths[i] = resolve(s, build);
     }
     auto cube = loadCubeMap(paths, cs);
-    if (!cube) return c->fail(cube.error().message);
+    if (!cube) {
+      const int face = failedFace(cube.error().message, paths);
+      return (face >= 0 ? c->at(size_t(face)) : *c).fail(cube.error().message);
+    }
     out = std::move(*cube);
     return true;
   }

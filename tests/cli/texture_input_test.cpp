@@ -124,6 +124,19 @@ Bytes pngHeaderOnly(uint32_t w, uint32_t h) {
   return png;
 }
 
+// A structurally valid 4x4 PNG (every CRC right) whose IDAT is not a zlib stream: only inflating finds it.
+Bytes pngBadZlib() {
+  Bytes png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+  Bytes ihdr;
+  put32(ihdr, 4);
+  put32(ihdr, 4);
+  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});
+  pngChunk(png, "IHDR", ihdr);
+  pngChunk(png, "IDAT", {0x00, 0x00, 0x01, 0x02, 0x03, 0x04});
+  pngChunk(png, "IEND", {});
+  return png;
+}
+
 // An uncompressed true-colour TGA header with width 0 (TGA has no signature; OpenImageIO goes by name).
 Bytes tgaZeroWidth() {
   Bytes t = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, /*width*/ 0, 0, /*height*/ 4, 0, 24, 0x20};
@@ -165,6 +178,10 @@ fs::path filesDir() {
       writeBytes(d / (std::string("truncated") + ext),
                  Bytes(whole.begin(), whole.begin() + whole.size() / 2));
     }
+    Bytes corrupt = slurp(d / "good.png"); // one byte changed in the middle of the pixel data: the CRC fails
+    corrupt[corrupt.size() / 2] ^= 0x5A;
+    writeBytes(d / "corrupt.png", corrupt);
+    writeBytes(d / "bad-zlib.png", pngBadZlib());
     Bytes garbage = noise(2000, 99);
     garbage[0] = 'g'; // no image signature
     writeBytes(d / "garbage.png", garbage);
@@ -269,10 +286,12 @@ void PrintTo(const TextureCase& c, std::ostream* os) {
 
 // OpenImageIO 2.4's PNG reader (src/png.imageio/png_pvt.h, rderr_handler) records libpng's error but
 // returns instead of longjmp-ing, so libpng's png_default_error also prints "libpng error: ..." to stderr;
-// no OpenImageIO attribute changes that handler.
-const char* kLibpngLine = "OpenImageIO 2.4's PNG reader lets libpng print its own 'libpng error: ...' line";
-const char* kTinygltfUri = "tinygltf's message for an undecodable image data: URI has no JSON path "
-                           "(gltf_preflight.cpp checks only buffer URIs)";
+// no OpenImageIO attribute changes that handler. core/png_check.h refuses every structural fault (and,
+// by the CRC of critical chunks, corrupted bytes) before libpng runs; what remains is compressed data that
+// is corrupt under a correct CRC, which only inflating would find (core/png_check.h, "Limits").
+const char* kLibpngLine =
+    "a zlib stream that is corrupt under a correct CRC still reaches libpng, which prints "
+    "its own 'libpng error: ...' line first (core/png_check.h, Limits)";
 
 const std::vector<TextureCase>& cases() {
   static const std::vector<TextureCase> all = {
@@ -293,7 +312,18 @@ const std::vector<TextureCase>& cases() {
       {"json_truncated_png",
        "s.json",
        [] { return sceneWithFile("truncated.png"); },
-       {"s.json: $.textures.tex.file: ", "truncated.png: cannot load texture: "},
+       {"s.json: $.textures.tex.file: ",
+        "truncated.png: cannot load texture: truncated PNG (chunk IDAT at byte ",
+        "runs past the end of the file"}},
+      {"json_corrupt_png",
+       "s.json",
+       [] { return sceneWithFile("corrupt.png"); },
+       {"s.json: $.textures.tex.file: ", "corrupt.png: cannot load texture: corrupt PNG (chunk IDAT at byte ",
+        "CRC mismatch"}},
+      {"json_bad_zlib_png",
+       "s.json",
+       [] { return sceneWithFile("bad-zlib.png"); },
+       {"s.json: $.textures.tex.file: ", "bad-zlib.png: cannot load texture: "},
        false,
        kLibpngLine},
       {"json_truncated_jpeg",
@@ -319,9 +349,8 @@ const std::vector<TextureCase>& cases() {
       {"json_zero_width_png",
        "s.json",
        [] { return sceneWithFile("zero.png"); },
-       {"s.json: $.textures.tex.file: ", "zero.png: cannot load texture: ", "IHDR"},
-       false,
-       kLibpngLine},
+       {"s.json: $.textures.tex.file: ", "zero.png: cannot load texture: ",
+        "invalid PNG (IHDR at byte 8: image has zero size, 0x16)"}},
       {"json_absurd_size_png",
        "s.json",
        [] { return sceneWithFile("huge.png"); },
@@ -340,21 +369,28 @@ const std::vector<TextureCase>& cases() {
        [] {
          return cubeScene({"face16.png", "face16.png", "face16.png", "gone.png", "face16.png", "face16.png"});
        },
-       {"s.json: $.textures.box.cube: ", "gone.png", "no such file"}},
+       {"s.json: $.textures.box.cube[3]: ", "gone.png", "no such file"}},
       {"cube_face_sizes_differ",
        "s.json",
        [] {
          return cubeScene(
              {"face16.png", "face16.png", "face16.png", "face16.png", "face8.png", "face16.png"});
        },
-       {"s.json: $.textures.box.cube: ", "face8.png: cube map face +Z: 8x8", "face16.png) is 16x16"}},
+       {"s.json: $.textures.box.cube[4]: ", "face8.png: cube map face +Z: 8x8", "face16.png) is 16x16"}},
       {"cube_truncated_face",
        "s.json",
        [] {
          return cubeScene(
              {"face16.png", "truncated.jpg", "face16.png", "face16.png", "face16.png", "face16.png"});
        },
-       {"s.json: $.textures.box.cube: ", "truncated.jpg: cannot load texture: "}},
+       {"s.json: $.textures.box.cube[1]: ", "truncated.jpg: cannot load texture: "}},
+      {"cube_truncated_png_face",
+       "s.json",
+       [] {
+         return cubeScene(
+             {"face16.png", "face16.png", "face16.png", "face16.png", "face16.png", "truncated.png"});
+       },
+       {"s.json: $.textures.box.cube[5]: ", "truncated.png: cannot load texture: truncated PNG ("}},
       // glTF: an external image file.
       {"gltf_missing",
        "m.gltf",
@@ -372,9 +408,17 @@ const std::vector<TextureCase>& cases() {
       {"gltf_truncated_png",
        "m.gltf",
        [] { return gltfWithUri("truncated.png"); },
-       {"m.gltf: $.images[0]: cannot decode 'truncated.png': "},
-       false,
-       kLibpngLine},
+       {"m.gltf: $.images[0]: cannot decode 'truncated.png': truncated PNG (chunk IDAT at byte ",
+        "runs past the end of the data"}},
+      {"gltf_corrupt_png",
+       "m.gltf",
+       [] { return gltfWithUri("corrupt.png"); },
+       {"m.gltf: $.images[0]: cannot decode 'corrupt.png': corrupt PNG (chunk IDAT at byte ",
+        "CRC mismatch"}},
+      {"gltf_zero_width_png",
+       "m.gltf",
+       [] { return gltfWithUri("zero.png"); },
+       {"m.gltf: $.images[0]: cannot decode 'zero.png': invalid PNG (IHDR at byte 8: image has zero size"}},
       {"gltf_truncated_jpeg",
        "m.gltf",
        [] { return gltfWithUri("truncated.jpg"); },
@@ -409,9 +453,29 @@ const std::vector<TextureCase>& cases() {
       {"gltf_data_uri_bad_base64",
        "m.gltf",
        [] { return gltfWithUri("data:image/png;base64,@@@@"); },
-       {"m.gltf: $.images[0]"},
-       false,
-       kTinygltfUri},
+       {"m.gltf: $.images[0].uri: ", "invalid base64: character 0x40 at offset 0 of the data"}},
+      {"gltf_data_uri_truncated_base64",
+       "m.gltf",
+       [] { return gltfWithUri("data:image/jpeg;base64,/9j/4"); },
+       {"m.gltf: $.images[0].uri: ", "invalid base64: truncated data (5 characters)"}},
+      {"gltf_data_uri_empty",
+       "m.gltf",
+       [] { return gltfWithUri("data:image/png;base64,"); },
+       {"m.gltf: $.images[0].uri: ", "the data URI holds no bytes"}},
+      {"gltf_data_uri_not_base64",
+       "m.gltf",
+       [] { return gltfWithUri("data:image/png,rawbytes"); },
+       {"m.gltf: $.images[0].uri: ",
+        "unsupported data URI 'data:image/png' (expected data:image/png;base64)"}},
+      {"gltf_data_uri_webp",
+       "m.gltf",
+       [] { return gltfWithUri("data:image/webp;base64,UklGRg=="); },
+       {"m.gltf: $.images[0].uri: ", "unsupported image type 'image/webp' (glTF images are image/png or "
+                                     "image/jpeg)"}},
+      {"gltf_data_uri_truncated_png",
+       "m.gltf",
+       [] { return gltfWithDataUri("image/png", "truncated.png"); },
+       {"m.gltf: $.images[0]: cannot decode the data: URI: truncated PNG (chunk IDAT at byte "}},
       {"gltf_data_uri_truncated_jpeg",
        "m.gltf",
        [] { return gltfWithDataUri("image/jpeg", "truncated.jpg"); },
@@ -424,7 +488,9 @@ const std::vector<TextureCase>& cases() {
       {"gltf_view_out_of_range",
        "m.gltf",
        [] { return gltfWithImage(R"({"bufferView": 2, "mimeType": "image/png"})", {}, 4000); },
-       {"m.gltf: $.bufferViews[2]: ", "exceeds the byteLength of buffer 0"}},
+       {"m.gltf: $.images[0].bufferView: ",
+        "bufferView 2 out of range ($.bufferViews[2]: byteOffset 60 + byteLength 4000 exceeds the byteLength "
+        "60 of buffer 0)"}},
       {"gltf_view_missing",
        "m.gltf",
        [] { return gltfWithImage(R"({"bufferView": 7, "mimeType": "image/png"})"); },
@@ -437,6 +503,10 @@ const std::vector<TextureCase>& cases() {
        "m.gltf",
        [] { return gltfWithView("truncated.jpg", "image/jpeg"); },
        {"m.gltf: $.images[0]: cannot decode bufferView 2: ", "Premature end of JPEG"}},
+      {"gltf_view_truncated_png",
+       "m.gltf",
+       [] { return gltfWithView("truncated.png", "image/png"); },
+       {"m.gltf: $.images[0]: cannot decode bufferView 2: truncated PNG (chunk IDAT at byte "}},
   };
   return all;
 }

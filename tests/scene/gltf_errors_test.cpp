@@ -361,8 +361,19 @@ TEST(gltfErrors, ImageBufferViewPastItsBuffer) { // tinygltf 2.7 would hand out 
   json j = triangleModel();
   j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 40}, {"byteLength", 1000}});
   j["images"] = json::array({{{"bufferView", 2}, {"mimeType", "image/png"}}});
-  EXPECT_CONTAINS(importError(j),
-                  "$.bufferViews[2]: byteOffset + byteLength exceeds the byteLength of buffer 0");
+  EXPECT_CONTAINS(importError(j), "$.images[0].bufferView: bufferView 2 out of range ($.bufferViews[2]: "
+                                  "byteOffset 40 + byteLength 1000 exceeds the byteLength");
+}
+
+TEST(gltfErrors, ImageDataUriCheckedWithItsPath) { // tinygltf's own message has no JSON path
+  json j = triangleModel();
+  j["images"] = json::array({{{"uri", "data:image/png;base64,ab!d"}}});
+  EXPECT_CONTAINS(importError(j), "$.images[0].uri: invalid base64: character 0x21 at offset 2 of the data");
+  j["images"][0]["uri"] = "data:image/webp;base64,UklGRg==";
+  EXPECT_CONTAINS(importError(j), "$.images[0].uri: unsupported image type 'image/webp' (glTF images are "
+                                  "image/png or image/jpeg)");
+  j["images"][0]["uri"] = "data:image/jpeg;base64";
+  EXPECT_CONTAINS(importError(j), "$.images[0].uri: malformed data URI (no ',')");
 }
 
 TEST(gltfErrors, TinygltfErrorsBecomeOneLine) { // a problem only tinygltf checks: its text, one line
