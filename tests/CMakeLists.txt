@@ -54,8 +54,12 @@ rtr_add_test_folder(scenes rtr_render rtr_scene)
 rtr_add_test_folder(cross rtr_render rtr_scene)
 rtr_add_test_folder(cli rtr_core rtr_oiio)
 rtr_add_test_folder(raster_rules rtr_vk rtr_shader rtr_reference)
+rtr_add_test_folder(playground rtr_playground)
 
 # The CLI tests run the built rtr binary.
 if(TARGET rtr_cli_tests)
   add_dependencies(rtr_cli_tests rtr)
+endif()
+if(TARGET rtr_playground_tests)
+  add_dependencies(rtr_playground_tests rtr)
 endif()

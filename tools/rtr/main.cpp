@@ -1,6 +1,7 @@
 // rtr: the command-line front end. Each subcommand lives in its own cmd_*.cpp.
 #include "cmd_bench.h"
 #include "cmd_diff.h"
+#include "cmd_play.h"
 #include "cmd_render.h"
 #include "common.h"
 
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   CLI::App* benchCmd = addBenchCommand(app, bench);
   DiffArgs diff;
   CLI::App* diffCmd = addDiffCommand(app, diff);
+  PlayArgs play;
+  CLI::App* playCmd = addPlayCommand(app, play);
 
   try {
     app.parse(argc, argv);
@@ -35,5 +38,6 @@ int main(int argc, char** argv) {
   if (renderCmd->parsed()) return runRender(render);
   if (benchCmd->parsed()) return runBench(bench);
   if (diffCmd->parsed()) return runDiff(diff);
+  if (playCmd->parsed()) return runPlay(play);
   return kExitBadInput;
 }
