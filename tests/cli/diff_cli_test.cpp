@@ -1,7 +1,7 @@
 // `rtr diff`: the figures, the pass rule and its exit codes (0 pass, 1 fail, 2 bad input), the heat map.
 #include "core/image_io.h"
-#include "run_cli.h"
 #include "support/paths.h"
+#include "support/run_cli.h"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +23,8 @@ Image gradient(int w, int h) {
 class DiffCli : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir_ = scratchDir(std::string("diff-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = scratchDir("cli",
+                      std::string("diff-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     Image a = gradient(16, 16);
     ASSERT_TRUE(writeImage(dir_ / "a.png", a).ok());
     Image b = a;

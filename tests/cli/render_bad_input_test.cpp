@@ -1,7 +1,7 @@
 // Every bad input to `rtr render` gives one clear line on stderr naming the problem (and where), exit
 // code 2, and leaves no output file. Runs the real CLI binary.
-#include "run_cli.h"
 #include "support/paths.h"
+#include "support/run_cli.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ class RenderBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(RenderBadInput, OneLineExitTwoNoFile) {
   const BadCase& c = GetParam();
-  const auto dir = scratchDir("render-" + c.name);
+  const auto dir = scratchDir("cli", "render-" + c.name);
   std::string input = c.input;
   if (!c.sceneFile.empty()) {
     writeText(dir / c.sceneFile, c.sceneText);

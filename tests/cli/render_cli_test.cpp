@@ -1,7 +1,7 @@
 // `rtr render` as a user runs it: a good scene writes its file quietly; device choice; a missing
 // XDG_RUNTIME_DIR stays quiet; a validation message fails the command (exit 1) and shows the message.
-#include "run_cli.h"
 #include "support/paths.h"
+#include "support/run_cli.h"
 
 #include <cstdlib>
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@ std::vector<std::string> renderArgs(const std::filesystem::path& dir, std::vecto
 }
 
 TEST(RenderCli, GoodSceneWritesFileAndNothingOnStderr) {
-  const auto dir = scratchDir("render-good");
+  const auto dir = scratchDir("cli", "render-good");
   writeText(dir / "ok.json", kCube);
   CliRun r = runCli(renderArgs(dir, {"--validate"}));
   EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -29,7 +29,7 @@ TEST(RenderCli, GoodSceneWritesFileAndNothingOnStderr) {
 }
 
 TEST(RenderCli, VerbosePrintsTheDevice) {
-  const auto dir = scratchDir("render-verbose");
+  const auto dir = scratchDir("cli", "render-verbose");
   writeText(dir / "ok.json", kCube);
   CliRun r = runCli(renderArgs(dir, {"--verbose"}));
   EXPECT_EQ(r.exitCode, 0) << r.err;
@@ -38,7 +38,7 @@ TEST(RenderCli, VerbosePrintsTheDevice) {
 }
 
 TEST(RenderCli, DeviceByIndexAndByName) {
-  const auto dir = scratchDir("render-device");
+  const auto dir = scratchDir("cli", "render-device");
   writeText(dir / "ok.json", kCube);
   EXPECT_EQ(runCli(renderArgs(dir, {"--device", "0"})).exitCode, 0);
   EXPECT_EQ(runCli(renderArgs(dir, {"--device", "LLVMPIPE"})).exitCode, 0) << "name match ignores case";
@@ -53,7 +53,7 @@ TEST(RenderCli, DeviceByIndexAndByName) {
 }
 
 TEST(RenderCli, NoRuntimeDirIsQuiet) {
-  const auto dir = scratchDir("render-noxdg");
+  const auto dir = scratchDir("cli", "render-noxdg");
   writeText(dir / "ok.json", kCube);
   const char* saved = std::getenv("XDG_RUNTIME_DIR");
   const std::string keep = saved ? saved : "";
@@ -77,7 +77,7 @@ void writeCubeWithEffect(const std::filesystem::path& dir, const std::string& fr
 // A user effect whose pixel shader reads an input the vertex shader never writes: only the validation
 // layer sees it. With --validate the command must fail, show the message, and write nothing.
 TEST(RenderCli, ValidationMessageFailsTheCommand) {
-  const auto dir = scratchDir("render-validation");
+  const auto dir = scratchDir("cli", "render-validation");
   writeCubeWithEffect(dir, "#version 450\nlayout(location = 5) in vec4 never;\n"
                            "layout(location = 0) out vec4 c;\nvoid main() { c = never; }\n");
   CliRun r = runCli(renderArgs(dir, {"--validate"}));
@@ -88,7 +88,7 @@ TEST(RenderCli, ValidationMessageFailsTheCommand) {
 }
 
 TEST(RenderCli, ShaderCompileErrorNamesFileLineColumn) {
-  const auto dir = scratchDir("render-shader-error");
+  const auto dir = scratchDir("cli", "render-shader-error");
   writeCubeWithEffect(dir, "#version 450\nlayout(location = 0) out vec4 c;\n"
                            "void main() {\n  c = vec4(undefinedThing);\n}\n");
   CliRun r = runCli(renderArgs(dir));
@@ -99,7 +99,7 @@ TEST(RenderCli, ShaderCompileErrorNamesFileLineColumn) {
 }
 
 TEST(RenderCli, CpuBackendWritesTheSameKindOfFile) {
-  const auto dir = scratchDir("render-cpu");
+  const auto dir = scratchDir("cli", "render-cpu");
   writeText(dir / "ok.json", kCube);
   for (const char* format : {"srgb", "float"}) {
     const std::string out =
@@ -115,7 +115,7 @@ TEST(RenderCli, CpuBackendWritesTheSameKindOfFile) {
 // The CPU reference has C++ twins of the built-in shaders only: a scene with its own GLSL is one line,
 // exit 2.
 TEST(RenderCli, CpuBackendRefusesAnEffectWithItsOwnShaders) {
-  const auto dir = scratchDir("render-cpu-effect");
+  const auto dir = scratchDir("cli", "render-cpu-effect");
   writeCubeWithEffect(dir,
                       "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
   CliRun r = runCli(renderArgs(dir, {"--backend", "cpu"}));

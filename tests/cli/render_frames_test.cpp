@@ -1,8 +1,8 @@
 // `rtr render --time T` and `--frames START:END:STEP -o pattern`: an animated glTF sample (Khronos
 // AnimatedTriangle, a triangle rotating about z; skipped when ../shared/gltf-samples is absent) rendered as a
 // sequence and at single times; bad ranges and patterns are one line, exit 2, and no file.
-#include "run_cli.h"
 #include "support/paths.h"
+#include "support/run_cli.h"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -17,11 +17,6 @@ fs::path animatedTriangle() {
   return sharedDir() / "gltf-samples" / "AnimatedTriangle" / "AnimatedTriangle.gltf";
 }
 
-std::string readBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::vector<std::string> small(std::vector<std::string> a) {
   for (const char* s : {"--width", "96", "--height", "64"}) a.push_back(s);
   return a;
@@ -31,7 +26,7 @@ std::vector<std::string> small(std::vector<std::string> a) {
 // single render at --time 0.25 is byte-identical to frame 1 (the same pose, the same pipeline).
 TEST(RenderFrames, SequenceWritesNumberedFilesThatMatchSingleTimes) {
   if (!fs::exists(animatedTriangle())) GTEST_SKIP() << "glTF sample not found: " << animatedTriangle();
-  const fs::path dir = scratchDir("render-frames");
+  const fs::path dir = scratchDir("cli", "render-frames");
   for (const char* backend : {"vulkan", "cpu"}) {
     const std::string pattern = (dir / (std::string(backend) + "_%02d.png")).string();
     CliRun seq = runCli(small({"render", animatedTriangle().string(), "-o", pattern, "--frames", "0:0.5:0.25",
@@ -70,7 +65,7 @@ class RenderFramesBadInput : public ::testing::TestWithParam<BadFrames> {};
 
 TEST_P(RenderFramesBadInput, OneLineExitTwoNoFile) {
   const BadFrames& c = GetParam();
-  const fs::path dir = scratchDir("render-frames-" + c.name);
+  const fs::path dir = scratchDir("cli", "render-frames-" + c.name);
   writeText(dir / "cube.json", R"({ "objects": [ { "mesh": { "type": "cube" } } ] })");
   std::vector<std::string> args = {"render", (dir / "cube.json").string(), "-o", (dir / c.output).string()};
   args.insert(args.end(), c.args.begin(), c.args.end());

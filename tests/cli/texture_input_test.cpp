@@ -6,8 +6,8 @@
 // no hang (each run has a time limit). Runs the real CLI binary on images written here with OpenImageIO
 // or byte by byte. All these errors are found while loading, before a backend exists, so the two backends
 // must give the very same line; a good image through the same documents renders (the control).
-#include "run_cli.h"
 #include "support/paths.h"
+#include "support/run_cli.h"
 
 #include <OpenImageIO/imageio.h>
 #include <array>
@@ -170,7 +170,7 @@ struct FilesDir {
 
 fs::path filesDir() {
   static const FilesDir dir{[] {
-    const fs::path d = scratchDir("texture-input-files-" + std::to_string(::getpid()));
+    const fs::path d = scratchDir("cli", "texture-input-files-" + std::to_string(::getpid()));
     writeOiio(d / "good.png", 64, 64, 3, OIIO::TypeDesc::UINT8);
     writeOiio(d / "good.jpg", 64, 64, 3, OIIO::TypeDesc::UINT8);
     for (const char* ext : {".png", ".jpg"}) { // cut in the middle of the pixel data
@@ -521,7 +521,7 @@ TEST_P(RenderTextureInput, OneLineExitTwoNoFile) {
   const fs::path files = filesDir();
   const fs::path doc = files / (c.name + "-" + c.document);
   writeText(doc, c.make());
-  const fs::path outDir = scratchDir("texture-input-" + c.name + "-" + backend);
+  const fs::path outDir = scratchDir("cli", "texture-input-" + c.name + "-" + backend);
   const fs::path output = outDir / "out.png";
   const CliRun r = runTimed({"render", doc.string(), "-o", output.string(), "--width", "32", "--height", "32",
                              "--backend", backend},
@@ -573,7 +573,7 @@ TEST_P(RenderTextureGood, SameDocumentsWithAGoodImageRender) {
       {"good-view-m.gltf", gltfWithView("good.jpg", "image/jpeg")}};
   for (const auto& [name, text] : docs) {
     writeText(files / name, text);
-    const fs::path outDir = scratchDir("texture-input-good-" + name + "-" + backend);
+    const fs::path outDir = scratchDir("cli", "texture-input-good-" + name + "-" + backend);
     const CliRun r = runTimed({"render", (files / name).string(), "-o", (outDir / "out.png").string(),
                                "--width", "32", "--height", "32", "--backend", backend},
                               outDir);

@@ -28,7 +28,7 @@ int nonEmptyLines(const std::string& s) {
 }
 
 TEST(PlayCli, TwoRunsAreByteIdentical) {
-  const auto dir = scratchDir("determinism");
+  const auto dir = scratchDir("playground", "determinism");
   const std::vector<std::string> common = {"play",      example("sdf_raymarch.glsl"),
                                            "--width",   "96",
                                            "--height",  "54",
@@ -51,7 +51,7 @@ TEST(PlayCli, TwoRunsAreByteIdentical) {
 }
 
 TEST(PlayCli, PatternWritesEveryFrame) {
-  const auto dir = scratchDir("pattern");
+  const auto dir = scratchDir("playground", "pattern");
   CliRun r = runCli({"play", example("gradient.glsl"), "-o", (dir / "f_%04d.png").string(), "--width", "16",
                      "--height", "8", "--frames", "3", "--fps", "1"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -62,7 +62,7 @@ TEST(PlayCli, PatternWritesEveryFrame) {
 }
 
 TEST(PlayCli, CompileErrorExitsTwoWithMappedLinesAndNoFile) {
-  const auto dir = scratchDir("compile-error");
+  const auto dir = scratchDir("playground", "compile-error");
   const auto shader = dir / "broken.glsl";
   writeText(shader,
             "// a comment line\nvoid mainImage(out vec4 c, in vec2 p)\n{\n  c = vec4(p, nothing, 1.0);\n}\n");
@@ -77,7 +77,7 @@ TEST(PlayCli, CompileErrorExitsTwoWithMappedLinesAndNoFile) {
 }
 
 TEST(PlayCli, BadOptionsAreOneLineExitTwo) {
-  const auto dir = scratchDir("bad-options");
+  const auto dir = scratchDir("playground", "bad-options");
   const std::string out = (dir / "x.png").string();
   const std::string src = example("gradient.glsl");
   const std::vector<std::vector<std::string>> cases = {

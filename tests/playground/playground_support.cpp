@@ -7,7 +7,6 @@
 #include <fstream>
 #include <iterator>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace rtr::test {
@@ -26,12 +25,6 @@ void ensureXdgRuntimeDir() {
     chmod(dir, 0700);
     setenv("XDG_RUNTIME_DIR", dir, 1);
   }
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 } // namespace
@@ -79,42 +72,6 @@ Image PlaygroundVkTest::render(const std::string& source, const playground::Head
   EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().message);
   EXPECT_EQ(frames, 1) << "only the last frame is handed out";
   return last;
-}
-
-CliRun runCli(const std::vector<std::string>& args) {
-  static int counter = 0;
-  const char* env = std::getenv("RTR_CLI");
-  const std::filesystem::path cli = env && *env ? std::filesystem::path(env) : buildDir() / "rtr";
-  const auto base =
-      testOutputDir() / ("play-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string cmd = quote(cli.string());
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " </dev/null >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err");
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.out = readBytes(base.string() + ".out");
-  r.err = readBytes(base.string() + ".err");
-  std::filesystem::remove(base.string() + ".out");
-  std::filesystem::remove(base.string() + ".err");
-  return r;
-}
-
-std::filesystem::path scratchDir(const std::string& name) {
-  const auto dir = testOutputDir() / "playground" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-void writeText(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::string readBytes(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 } // namespace rtr::test

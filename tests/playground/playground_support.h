@@ -1,8 +1,9 @@
 #pragma once
 // Shared by the playground tests: one validating vk::Context per test suite (every test ends with zero
-// validation messages), rendering a Shadertoy source headless, and running the built rtr CLI.
+// validation messages) and rendering a Shadertoy source headless. The CLI runner is support/run_cli.h.
 #include "core/image.h"
 #include "playground/headless.h"
+#include "support/run_cli.h" // runCli, scratchDir, writeText, readBytes
 #include "vk/context.h"
 
 #include <filesystem>
@@ -31,16 +32,5 @@ private:
   static std::string createError_;
   size_t messagesBefore_ = 0;
 };
-
-struct CliRun {
-  int exitCode = -1;
-  std::string out, err;
-};
-// Runs $RTR_CLI (else buildDir()/rtr) with `args`, capturing exit code, stdout and stderr.
-CliRun runCli(const std::vector<std::string>& args);
-// A fresh empty folder under testOutputDir()/playground.
-std::filesystem::path scratchDir(const std::string& name);
-void writeText(const std::filesystem::path& p, const std::string& text);
-std::string readBytes(const std::filesystem::path& p);
 
 } // namespace rtr::test

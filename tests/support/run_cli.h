@@ -1,5 +1,6 @@
 #pragma once
 // Runs the built rtr CLI as a user would (a child process), capturing exit code, stdout and stderr.
+// Shared by the CLI and playground tests.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -15,8 +16,9 @@ struct CliRun {
 std::filesystem::path cliPath(); // $RTR_CLI, else buildDir()/rtr
 CliRun runCli(const std::vector<std::string>& args);
 
-// A fresh empty folder under testOutputDir() for one test's files.
-std::filesystem::path scratchDir(const std::string& name);
+// A fresh empty folder testOutputDir()/suite/name for one test's files.
+std::filesystem::path scratchDir(const std::string& suite, const std::string& name);
 void writeText(const std::filesystem::path& p, const std::string& text);
+std::string readBytes(const std::filesystem::path& p); // the whole file ("" when unreadable)
 
 } // namespace rtr::test

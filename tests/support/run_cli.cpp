@@ -1,4 +1,4 @@
-#include "run_cli.h"
+#include "support/run_cli.h"
 
 #include "support/paths.h"
 
@@ -15,11 +15,6 @@ std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 } // namespace
@@ -47,15 +42,15 @@ CliRun runCli(const std::vector<std::string>& args) {
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  r.out = slurp(base.string() + ".out");
-  r.err = slurp(base.string() + ".err");
+  r.out = readBytes(base.string() + ".out");
+  r.err = readBytes(base.string() + ".err");
   std::filesystem::remove(base.string() + ".out");
   std::filesystem::remove(base.string() + ".err");
   return r;
 }
 
-std::filesystem::path scratchDir(const std::string& name) {
-  const auto dir = testOutputDir() / "cli" / name;
+std::filesystem::path scratchDir(const std::string& suite, const std::string& name) {
+  const auto dir = testOutputDir() / suite / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -64,6 +59,11 @@ std::filesystem::path scratchDir(const std::string& name) {
 void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
+}
+
+std::string readBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 } // namespace rtr::test
