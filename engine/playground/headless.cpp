@@ -21,6 +21,17 @@ Result<void> runHeadless(const vk::Context& ctx, std::span<const uint32_t> fragm
   return {};
 }
 
+Result<void> runHeadless(Multipass& program, const HeadlessClock& clock, bool everyFrame,
+                         const FrameSink& sink) {
+  RTR_TRY(check(clock));
+  for (int i = 0; i < clock.frames; ++i) {
+    const bool wanted = everyFrame || i == clock.frames - 1;
+    rtr::Image image = program.render(inputsForFrame(clock, i), wanted);
+    if (wanted) RTR_TRY(sink(i, image));
+  }
+  return {};
+}
+
 rtr::Image imageForFile(const rtr::Image& frame, const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });

@@ -6,6 +6,7 @@
 #include "core/result.h"
 #include "playground/headless_clock.h"
 #include "playground/image_pass.h"
+#include "playground/multipass.h"
 
 #include <filesystem>
 #include <functional>
@@ -20,6 +21,11 @@ using FrameSink = std::function<Result<void>(int frame, const rtr::Image& image)
 // `everyFrame`, else only the last one.
 Result<void> runHeadless(const vk::Context& ctx, std::span<const uint32_t> fragmentSpirv,
                          const HeadlessClock& clock, gfx::ColorFormat format, bool everyFrame,
+                         const FrameSink& sink);
+
+// The same for a multipass program already created at the clock's size (buffers keep their content
+// between calls; restart() first for a fresh run).
+Result<void> runHeadless(Multipass& program, const HeadlessClock& clock, bool everyFrame,
                          const FrameSink& sink);
 
 // The image as it goes into `path`: for 8-bit files (.png, .jpg) a float frame is quantised as it is

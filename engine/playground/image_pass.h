@@ -1,27 +1,31 @@
 #pragma once
-// Shadertoy's Image pass on Vulkan: a fullscreen triangle running the user's fragment shader into an
-// offscreen colour target (no depth, one sample), with the uniform block and the four channel samplers
-// of shadertoy_source.h in descriptor set 0. Every channel is bound to a 1x1 opaque black texture, which
-// is what Shadertoy's unbound channels read (0, 0, 0, 1); iChannelResolution of such a channel is 0.
-// Frames are synchronous (record, submit, wait), which is all headless mode needs.
-// Limits: single pass, no channel inputs yet, one frame in flight; not thread-safe.
+// Shadertoy's Image pass alone on Vulkan (Shadertoy mode without channel inputs): a fullscreen triangle
+// running the user's fragment shader into an offscreen colour target (no depth, one sample), with the
+// uniform block, the four channel samplers and the user-uniform block of shadertoy_source.h in
+// descriptor set 0. Every channel reads a 1x1 opaque black texture, which is what Shadertoy's unbound
+// channels read (0, 0, 0, 1); iChannelResolution of such a channel is 0.
+// It is a Multipass (multipass.h) with one pass and no channels, so both modes share one render path;
+// use Multipass directly for channels, buffers or the keyboard.
+// Frames are synchronous (record, submit, wait). Limits: one frame in flight; not thread-safe.
 #include "core/image.h"
 #include "core/result.h"
 #include "gfx/pipeline_desc.h"
 #include "playground/shadertoy_uniforms.h"
-#include "vk/offscreen.h"
-#include "vk/sampler_cache.h"
-#include "vk/texture.h"
+#include "vk/context.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
 
 namespace rtr::playground {
 
+class Multipass;
+
 struct ImagePassInfo {
   uint32_t width = 0, height = 0;
   gfx::ColorFormat format = gfx::ColorFormat::RGBA8_UNORM; // Shadertoy stores the colour unencoded
+  uint32_t userUniformBytes = 0; // the user block's size (UserUniforms::blockSize()); 0: none
 };
 
 class ImagePass {
@@ -36,21 +40,12 @@ public:
   // Renders one frame with `inputs` (iChannelResolution is overwritten with the bound channels' sizes)
   // and waits for it; with `readback` the frame is copied out and returned, else the Image is empty.
   rtr::Image render(const ShadertoyInputs& inputs, bool readback);
+  // The same with the user-uniform block's bytes (UserUniforms::pack(); may be empty: zeros).
+  rtr::Image render(const ShadertoyInputs& inputs, std::span<const std::byte> userUniforms, bool readback);
 
 private:
-  explicit ImagePass(const vk::Context& ctx) : ctx_(ctx), samplers_(ctx) {}
-
-  const vk::Context& ctx_;
-  ImagePassInfo info_;
-  vk::OffscreenTarget target_;
-  vk::SamplerCache samplers_;
-  vk::Texture black_;
-  vk::UniqueBuffer uniforms_;
-  vk::UniqueDescriptorSetLayout setLayout_;
-  vk::UniquePipelineLayout layout_;
-  vk::UniqueDescriptorPool pool_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE; // freed with the pool
-  vk::UniquePipeline pipeline_;
+  ImagePass() = default;
+  std::unique_ptr<Multipass> multipass_;
 };
 
 } // namespace rtr::playground

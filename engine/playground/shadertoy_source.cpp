@@ -1,13 +1,16 @@
 #include "playground/shadertoy_source.h"
 
+#include "playground/user_uniforms.h"
+
 #include <fstream>
 #include <sstream>
 
 namespace rtr::playground {
 
-const std::string& shadertoyPreamble() {
-  // The block's member order is ShadertoyBlock's (shadertoy_uniforms.h); keep them in step.
-  static const std::string text = R"(layout(set = 0, binding = 0, std140) uniform ShadertoyInputs {
+namespace {
+
+// The block's member order is ShadertoyBlock's (shadertoy_uniforms.h); keep them in step.
+const char* const kBlock = R"(layout(set = 0, binding = 0, std140) uniform ShadertoyInputs {
   vec3 iResolution;
   float iTime;
   vec4 iMouse;
@@ -19,11 +22,9 @@ const std::string& shadertoyPreamble() {
   float iChannelTime[4];
   vec3 iChannelResolution[4];
 };
-layout(set = 0, binding = 1) uniform sampler2D iChannel0;
-layout(set = 0, binding = 2) uniform sampler2D iChannel1;
-layout(set = 0, binding = 3) uniform sampler2D iChannel2;
-layout(set = 0, binding = 4) uniform sampler2D iChannel3;
-#define iGlobalTime iTime
+)";
+
+const char* const kMain = R"(#define iGlobalTime iTime
 #define texture2D texture
 layout(location = 0) out vec4 rtr_imageColor;
 void mainImage(out vec4 fragColor, in vec2 fragCoord);
@@ -33,6 +34,23 @@ void main() {
   rtr_imageColor = vec4(color.rgb, 1.0);
 }
 )";
+
+} // namespace
+
+std::string shadertoyPreamble(const PassOptions& options) {
+  std::string text = kBlock;
+  for (int c = 0; c < 4; ++c)
+    text += "layout(set = 0, binding = " + std::to_string(kFirstChannelBinding + c) + ") uniform " +
+            (options.cube[c] ? "samplerCube" : "sampler2D") + " iChannel" + std::to_string(c) + ";\n";
+  text += kMain;
+  // After main(): the common file may use nothing main() needs, and main() only needs the prototype.
+  if (!options.common.empty())
+    text += "#include \"" + std::filesystem::absolute(options.common).lexically_normal().string() + "\"\n";
+  return text;
+}
+
+const std::string& shadertoyPreamble() {
+  static const std::string text = shadertoyPreamble(PassOptions{});
   return text;
 }
 
@@ -47,19 +65,21 @@ void main() {
   return text;
 }
 
-ShadertoyCompile compileShadertoy(const std::string& source, const std::string& fileName) {
+ShadertoyCompile compileShadertoy(const std::string& source, const std::string& fileName,
+                                  const PassOptions& passOptions) {
   ShadertoyCompile out;
   out.fileName = fileName;
   out.source = source;
   shader::CompileOptions options;
   options.stage = shader::Stage::Fragment;
   options.fileName = fileName;
-  options.preamble = shadertoyPreamble();
+  options.preamble = shadertoyPreamble(passOptions);
+  options.relaxedUniforms = userUniformBlock(); // loose user uniforms -> set 0, kUserUniformBinding
   out.compilation = shader::compileGlslDetailed(source, options);
   return out;
 }
 
-ShadertoyCompile compileShadertoyFile(const std::filesystem::path& path) {
+ShadertoyCompile compileShadertoyFile(const std::filesystem::path& path, const PassOptions& options) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   if (in) text << in.rdbuf();
@@ -69,7 +89,7 @@ ShadertoyCompile compileShadertoyFile(const std::filesystem::path& path) {
     out.compilation.errors.push_back({path.string(), 0, 0, "error", "cannot read the file", {}});
     return out;
   }
-  return compileShadertoy(text.str(), path.string());
+  return compileShadertoy(text.str(), path.string(), options);
 }
 
 } // namespace rtr::playground

@@ -24,9 +24,23 @@ namespace rtr::playground {
 
 inline constexpr uint32_t kUniformBinding = 0;
 inline constexpr uint32_t kFirstChannelBinding = 1; // iChannelN at binding 1 + N
+// The user's loose uniforms (`uniform float speed;`), gathered into one block: see user_uniforms.h.
+inline constexpr uint32_t kUserUniformBinding = 6;
 
-// The preamble text described above.
+// How one pass is compiled beyond its own text (multipass mode, channel inputs).
+//   cube[N]: iChannelN is declared samplerCube (a cube-map input) instead of sampler2D, as Shadertoy
+//            declares each channel by what is bound to it.
+//   common:  the multipass "Common" file, included at the end of the preamble (`#include "<absolute
+//            path>"`), so its code precedes the pass's and its messages name it with its own line numbers.
+struct PassOptions {
+  bool cube[4] = {false, false, false, false};
+  std::filesystem::path common; // empty: none
+};
+
+// The preamble text described above (all channels sampler2D, no common code).
 const std::string& shadertoyPreamble();
+// The same with one pass's options.
+std::string shadertoyPreamble(const PassOptions& options);
 // The vertex shader of the fullscreen triangle (no vertex buffers; gl_VertexIndex 0..2).
 const std::string& fullscreenVertexSource();
 
@@ -39,8 +53,9 @@ struct ShadertoyCompile {
 };
 
 // Compiles `source` (named `fileName` in messages) as a Shadertoy Image pass fragment shader.
-ShadertoyCompile compileShadertoy(const std::string& source, const std::string& fileName);
+ShadertoyCompile compileShadertoy(const std::string& source, const std::string& fileName,
+                                  const PassOptions& options = {});
 // Reads `path` first; an unreadable file gives one diagnostic "path: error: cannot read ...".
-ShadertoyCompile compileShadertoyFile(const std::filesystem::path& path);
+ShadertoyCompile compileShadertoyFile(const std::filesystem::path& path, const PassOptions& options = {});
 
 } // namespace rtr::playground

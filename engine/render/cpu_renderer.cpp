@@ -145,6 +145,7 @@ public:
   }
   const DeviceInfo& device() const override { return info_; }
   std::vector<std::string> validationMessages() const override { return {}; }
+  void reloadEffects() override { effects_.clear(); }
 
   Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
                                                 const FrameOptions& options) override {

@@ -22,6 +22,8 @@ struct LoadedEffect {
 class EffectLibrary {
 public:
   Result<const LoadedEffect*> get(const std::string& nameOrPath);
+  // Drops every loaded effect (get() loads again; built-ins cost only their embedded parse).
+  void clear() { effects_.clear(); }
 
 private:
   std::map<std::string, std::unique_ptr<LoadedEffect>> effects_;

@@ -13,6 +13,35 @@
 namespace rtr::render {
 namespace {
 
+// The viewer's toggles win over the effect and the material (they exist to look at what a state does).
+// Draw order is left as the material decided: forcing "over" on opaque objects does not sort them.
+void applyOverrides(const StateOverrides& o, gfx::PipelineDesc& desc) {
+  if (o.cull) desc.raster.cull = *o.cull;
+  if (o.polygon) desc.raster.polygon = *o.polygon;
+  if (o.depthTest) {
+    desc.depthStencil.depthTest = *o.depthTest;
+    if (!*o.depthTest) desc.depthStencil.depthWrite = false; // writes happen only where the test runs
+  }
+  if (o.blend) {
+    const uint8_t mask = desc.blend.targets[0].writeMask; // the equation changes, not what is written
+    switch (*o.blend) {
+    case BlendPreset::Off:
+      desc.blend.targets[0] = gfx::BlendTargetState{};
+      break;
+    case BlendPreset::Over:
+      desc.blend.targets[0] = gfx::blendOver();
+      break;
+    case BlendPreset::PremultipliedOver:
+      desc.blend.targets[0] = gfx::blendPremultipliedOver();
+      break;
+    case BlendPreset::Additive:
+      desc.blend.targets[0] = gfx::blendAdditive();
+      break;
+    }
+    desc.blend.targets[0].writeMask = mask;
+  }
+}
+
 gfx::InstanceData instanceRecord(const glm::mat4& model) {
   gfx::InstanceData o;
   o.model = model;
@@ -168,6 +197,7 @@ Result<FramePlan> planFrame(const scene::Scene& scene, const FrameOptions& optio
       d.desc.blend.targets[0] = gfx::blendOver();
       d.desc.depthStencil.depthWrite = false; // blended surfaces are tested against, never hide, what follows
     }
+    applyOverrides(options.overrides, d.desc);
     d.desc.multisample.samples = uint8_t(options.samples);
     d.desc.targets.colorCount = 1;
     d.desc.targets.color[0] = options.format;

@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+namespace rtr::vk {
+class Context;
+}
+
 namespace rtr::render {
 
 enum class Backend : uint8_t { Vulkan, Cpu };
@@ -23,6 +27,22 @@ struct RendererOptions {
   bool validate = false; // VK_LAYER_KHRONOS_validation + synchronization validation
   bool verbose = false;
   unsigned threads = 0; // --threads: CPU backend worker threads; 0 = one per core
+  // Vulkan backend: render on this device instead of creating one (the viewer's, which also presents).
+  // Non-owning; it must outlive the Renderer. `device` and `validate` are then the context's business.
+  vk::Context* context = nullptr;
+};
+
+// The merger's blend equation forced on every draw (the viewer's "blend preset" toggle, note §5.7).
+enum class BlendPreset : uint8_t { Off, Over, PremultipliedOver, Additive };
+
+// Pipeline state forced on every draw after the material's own rules (the viewer's toggles); an empty
+// field leaves the effect's state alone. Both backends apply them (they share planFrame).
+struct StateOverrides {
+  std::optional<gfx::CullMode> cull;
+  std::optional<gfx::PolygonMode> polygon; // line/point need fillModeNonSolid (lavapipe has it)
+  std::optional<bool> depthTest;           // false: no depth test and no depth writes
+  std::optional<BlendPreset> blend;
+  bool any() const { return cull || polygon || depthTest || blend; }
 };
 
 struct FrameOptions {
@@ -33,6 +53,7 @@ struct FrameOptions {
   std::optional<glm::vec4> clear; // linear RGBA; default: scene's, else (0.02,0.02,0.025,1)
   std::optional<int> camera;      // index into scene.cameras; none = scene's first or framing
   bool drawPerObject = false;     // bench "draws" variant: never merge objects into instanced draws
+  StateOverrides overrides;
 };
 
 struct DeviceInfo {
@@ -45,12 +66,16 @@ struct DeviceInfo {
 };
 
 // A frame recorded once: submit() runs it and waits (the bench's "frame"); readback() copies the result.
-// A RecordedFrame uses its Renderer's device: destroy it before the Renderer.
+// A RecordedFrame uses its Renderer's device and (CPU backend) reads the scene at each submit: destroy it
+// before the Renderer, and keep the scene alive and unchanged while it exists.
 class RecordedFrame {
 public:
   virtual ~RecordedFrame() = default;
   virtual Result<void> submit() = 0;
   virtual Result<Image> readback() = 0;
+  // GPU time of the last submit() between timestamps at its start and end, where the queue has
+  // timestamps (lavapipe does); none on the CPU backend or before the first submit.
+  virtual std::optional<double> gpuMilliseconds() const { return std::nullopt; }
 };
 
 class Renderer {
@@ -62,6 +87,10 @@ public:
   virtual Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
                                                         const FrameOptions& frame) = 0;
   Result<Image> render(const scene::Scene& scene, const FrameOptions& frame);
+
+  // Forget loaded effect files and the pipelines built from them, so the next record() reads the effect
+  // JSON and its shaders again (the playground's hot reload). Built-in effects are unaffected.
+  virtual void reloadEffects() = 0;
 
   // Validation messages seen so far (errors and warnings); a non-empty list is a failure.
   virtual std::vector<std::string> validationMessages() const = 0;

@@ -52,6 +52,15 @@ public:
     if (!r) return r.error();
     return target_.readback();
   }
+  std::optional<double> gpuMilliseconds() const override {
+    if (!timestamps_ || !submitted_) return std::nullopt;
+    uint64_t ticks[2] = {};
+    if (vkGetQueryPoolResults(ctx_.device(), timestamps_.get(), 0, 2, sizeof ticks, ticks, sizeof ticks[0],
+                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+      return std::nullopt; // not available is not an error for a statistic
+    const uint64_t mask = timestampBits_ >= 64 ? ~0ull : (1ull << timestampBits_) - 1;
+    return double((ticks[1] - ticks[0]) & mask) * double(ctx_.properties().limits.timestampPeriod) * 1e-6;
+  }
 
   vk::OffscreenTarget target_;
   std::vector<MeshBuffers> meshes_;
@@ -65,9 +74,13 @@ public:
   std::vector<VkDescriptorSet> textureSets_; // set 1, one per FramePlan::textureSets
   vk::UniqueCommandBuffer renderCmd_, readbackCmd_;
   vk::UniqueFence fence_;
+  vk::UniqueQueryPool timestamps_; // two timestamps around the render (absent without queue timestamps)
+  uint32_t timestampBits_ = 0;
+  bool submitted_ = false;
 
 private:
   Result<void> run(VkCommandBuffer cmd) {
+    submitted_ = submitted_ || cmd == renderCmd_.get();
     VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cbi.commandBuffer = cmd;
     VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
@@ -86,6 +99,7 @@ public:
   static Result<std::unique_ptr<Renderer>> create(const RendererOptions& options);
   const DeviceInfo& device() const override { return info_; }
   std::vector<std::string> validationMessages() const override { return ctx_->messages(); }
+  void reloadEffects() override;
   Result<std::unique_ptr<RecordedFrame>> record(const scene::Scene& scene,
                                                 const FrameOptions& frame) override;
 
@@ -97,7 +111,8 @@ private:
   void bindResources(VulkanFrame& f, const FramePlan& plan) const;
   Result<void> bindTextureSets(VulkanFrame& f, const FramePlan& plan);
 
-  std::unique_ptr<vk::Context> ctx_;
+  std::unique_ptr<vk::Context> ownedCtx_; // empty when RendererOptions::context was given
+  vk::Context* ctx_ = nullptr;
   DeviceInfo info_;
   vk::EngineLayout layout_;
   std::unique_ptr<vk::SamplerCache> samplers_;
@@ -107,10 +122,15 @@ private:
 };
 
 Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& options) {
-  auto ctx = vk::Context::create({options.device, options.validate, {}, {}});
-  if (!ctx) return ctx.error();
   auto r = std::make_unique<VulkanRenderer>();
-  r->ctx_ = std::move(*ctx);
+  if (options.context) {
+    r->ctx_ = options.context;
+  } else {
+    auto ctx = vk::Context::create({options.device, options.validate, {}, {}});
+    if (!ctx) return ctx.error();
+    r->ownedCtx_ = std::move(*ctx);
+    r->ctx_ = r->ownedCtx_.get();
+  }
   const auto& props = r->ctx_->properties();
   r->info_.deviceName = props.deviceName;
   r->info_.driverName = r->ctx_->driverProperties().driverName;
@@ -140,6 +160,13 @@ Result<std::unique_ptr<Renderer>> VulkanRenderer::create(const RendererOptions& 
   if (!whiteCube) return whiteCube.error();
   r->whiteCube_ = std::move(*whiteCube);
   return std::unique_ptr<Renderer>(std::move(r));
+}
+
+void VulkanRenderer::reloadEffects() {
+  // Pipelines of built-in effects are kept (their shaders cannot change); every other is rebuilt.
+  for (auto it = pipelines_.begin(); it != pipelines_.end();)
+    it = it->first.effect.ends_with(".json") ? pipelines_.erase(it) : std::next(it);
+  effects_.clear();
 }
 
 Result<gfx::PipelineDesc> VulkanRenderer::effectState(void* self, const std::string& effect) {
@@ -378,11 +405,16 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   RTR_TRY(bindTextureSets(*f, *plan));
   f->fence_ = vk::makeFence(*ctx_, "frame fence");
   f->renderCmd_ = vk::makeCommandBuffer(*ctx_, "frame render");
+  f->timestamps_ = vk::makeTimestampPool(*ctx_, 2, "frame timestamps", f->timestampBits_);
   f->readbackCmd_ = vk::makeCommandBuffer(*ctx_, "frame readback");
 
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO}; // re-submittable (no ONE_TIME)
   VkCommandBuffer cmd = f->renderCmd_.get();
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  if (f->timestamps_) {
+    vkCmdResetQueryPool(cmd, f->timestamps_.get(), 0, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, f->timestamps_.get(), 0);
+  }
   f->target_.begin(cmd, plan->clear);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.pipeline.get(), 0, 1, &f->set_, 0,
                           nullptr);
@@ -432,6 +464,8 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
       vkCmdDraw(cmd, mesh.vertexCount, d.instanceCount, 0, d.firstInstance);
   }
   f->target_.end(cmd);
+  if (f->timestamps_)
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, f->timestamps_.get(), 1);
   RTR_VK_CHECK(vkEndCommandBuffer(cmd));
 
   VkCommandBuffer rb = f->readbackCmd_.get();

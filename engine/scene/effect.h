@@ -27,4 +27,11 @@ struct Effect {
 Result<Effect> parseEffect(const std::string& jsonText, const std::filesystem::path& file);
 Result<Effect> loadEffect(const std::filesystem::path& file);
 
+struct Material;
+// An effect's "params" are the defaults of the materials that use it: the built-in material fields named
+// base_color, specular, shininess, emissive and alpha_cutoff take the effect's values (a scalar colour
+// fills every channel but base_color's); a scene file's material keys then override them. Other
+// parameter names are kept by the effect for its shaders.
+void applyEffectDefaults(const Effect& effect, Material& material);
+
 } // namespace rtr::scene

@@ -58,26 +58,6 @@ bool readBaseColor(const Value& v, glm::vec4& out) {
   return true;
 }
 
-// An effect's "params" are the defaults of the materials that use it: the built-in material fields named
-// base_color, specular, shininess, emissive and alpha_cutoff take the effect's values first, and the
-// material's own keys override them. Other parameter names are kept by the effect for its shaders.
-void applyEffectDefaults(const Effect& e, Material& m) {
-  auto take = [&](const char* name, float* dst, size_t n) {
-    auto it = e.params.find(name);
-    if (it == e.params.end()) return;
-    const auto& v = it->second;
-    for (size_t i = 0; i < n && i < v.size(); ++i) dst[i] = v[i];
-    if (v.size() == 1)
-      for (size_t i = 1; i < n && name != std::string_view("base_color"); ++i)
-        dst[i] = v[0]; // a scalar colour
-  };
-  take("base_color", &m.baseColor[0], 4);
-  take("specular", &m.specular[0], 3);
-  take("shininess", &m.shininess, 1);
-  take("emissive", &m.emissive[0], 3);
-  take("alpha_cutoff", &m.alphaCutoff, 1);
-}
-
 bool readMaterial(const Value& v, detail::SceneBuild& build, Material& m) {
   auto o = ObjectReader::open(v, {"effect", "base_color", "specular", "shininess", "emissive", "shading",
                                   "alpha_mode", "alpha_cutoff", "double_sided", "unlit",
@@ -156,6 +136,24 @@ bool readScene(const Value& root, detail::SceneBuild& build) {
 }
 
 } // namespace
+
+// Declared in scene/effect.h (the playground's full-pipeline mode builds materials from effects too).
+void applyEffectDefaults(const Effect& e, Material& m) {
+  auto take = [&](const char* name, float* dst, size_t n) {
+    auto it = e.params.find(name);
+    if (it == e.params.end()) return;
+    const auto& v = it->second;
+    for (size_t i = 0; i < n && i < v.size(); ++i) dst[i] = v[i];
+    if (v.size() == 1)
+      for (size_t i = 1; i < n && name != std::string_view("base_color"); ++i)
+        dst[i] = v[0]; // a scalar colour
+  };
+  take("base_color", &m.baseColor[0], 4);
+  take("specular", &m.specular[0], 3);
+  take("shininess", &m.shininess, 1);
+  take("emissive", &m.emissive[0], 3);
+  take("alpha_cutoff", &m.alphaCutoff, 1);
+}
 
 Result<Scene> parseSceneJson(const std::string& jsonText, const std::filesystem::path& file) {
   auto parsed = json::parse(jsonText, file);

@@ -167,6 +167,12 @@ void runGlslang(const std::string& source, const CompileOptions& options, const 
   shader.setEnvInput(glslang::EShSourceGlsl, language, glslang::EShClientVulkan, 100);
   shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
   shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
+  if (options.relaxedUniforms) {
+    shader.setEnvInputVulkanRulesRelaxed();
+    shader.setGlobalUniformBlockName(options.relaxedUniforms->name.c_str());
+    shader.setGlobalUniformSet(options.relaxedUniforms->set);
+    shader.setGlobalUniformBinding(options.relaxedUniforms->binding);
+  }
   Includer includer(resolver);
   const bool parsed = shader.parse(GetDefaultResources(), options.defaultVersion, ENoProfile, false, false,
                                    messages, includer);

@@ -46,6 +46,18 @@ struct CompileOptions {
   int defaultVersion = 450; // when the source has no #version
   bool debugInfo = false;   // OpLine/OpSource debug info (glslangValidator -g)
   bool reflect = true;      // fill Spirv::reflection
+  // Loose uniforms (`uniform float speed;` outside any block, as GL and Shadertoy-style tools allow and
+  // Vulkan GLSL refuses): when set, glslang's relaxed Vulkan rules gather them, in declaration order, into
+  // one std140 uniform block called `name` at (set, binding); the reflection lists it among uniformBlocks
+  // with the loose names as its members. The block exists only when the shader declares such a uniform.
+  // Limits: relaxed rules also accept other GL-isms (e.g. atomic_uint outside a block); loose opaque
+  // uniforms (samplers) are not moved and keep whatever binding they declare (0 when none).
+  struct GlobalUniformBlock {
+    uint32_t set = 0;
+    uint32_t binding = 0;
+    std::string name = "rtr_GlobalUniforms";
+  };
+  std::optional<GlobalUniformBlock> relaxedUniforms;
 };
 
 struct Spirv {

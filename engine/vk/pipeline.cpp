@@ -171,7 +171,9 @@ Result<UniquePipeline> createGraphicsPipeline(const Context& ctx, const Graphics
     a.dstAlphaBlendFactor = toVk(kBlendFactor, b.dstAlpha);
     a.alphaBlendOp = toVk(kBlendOp, b.alphaOp);
     a.colorWriteMask = VkColorComponentFlags(b.writeMask);
-    colorFormats[i] = toVk(kColorFormat, d.targets.color[i]);
+    colorFormats[i] = i == 0 && info.colorFormatOverride != VK_FORMAT_UNDEFINED
+                          ? info.colorFormatOverride
+                          : toVk(kColorFormat, d.targets.color[i]);
   }
   VkPipelineColorBlendStateCreateInfo cb = {VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = d.targets.colorCount;

@@ -45,6 +45,9 @@ struct GraphicsPipelineInfo {
   gfx::PipelineDesc desc;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   std::string name;
+  // When set, colour target 0's format instead of desc.targets.color[0]: for targets outside
+  // gfx::ColorFormat, e.g. the playground's R32G32B32A32_SFLOAT buffers.
+  VkFormat colorFormatOverride = VK_FORMAT_UNDEFINED;
 };
 
 // Why the device cannot run `desc`, or empty when it can.

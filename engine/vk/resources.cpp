@@ -3,6 +3,7 @@
 #include "vk/check.h"
 
 #include <cstring>
+#include <vector>
 
 namespace rtr::vk {
 namespace {
@@ -138,6 +139,40 @@ void destroyHandle(const Context& ctx, VkFence& h) {
 void destroyHandle(const Context& ctx, VkCommandBuffer& h) {
   if (h) vkFreeCommandBuffers(ctx.device(), ctx.commandPool(), 1, &h);
   h = VK_NULL_HANDLE;
+}
+
+void destroyHandle(const Context& ctx, VkSemaphore& h) {
+  if (h) vkDestroySemaphore(ctx.device(), h, nullptr);
+  h = VK_NULL_HANDLE;
+}
+void destroyHandle(const Context& ctx, VkQueryPool& h) {
+  if (h) vkDestroyQueryPool(ctx.device(), h, nullptr);
+  h = VK_NULL_HANDLE;
+}
+
+UniqueSemaphore makeSemaphore(const Context& ctx, const std::string& name) {
+  VkSemaphoreCreateInfo ci = {VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+  VkSemaphore s = VK_NULL_HANDLE;
+  RTR_VK_CHECK(vkCreateSemaphore(ctx.device(), &ci, nullptr, &s));
+  ctx.name(VK_OBJECT_TYPE_SEMAPHORE, s, name);
+  return UniqueSemaphore(ctx, s);
+}
+
+UniqueQueryPool makeTimestampPool(const Context& ctx, uint32_t count, const std::string& name,
+                                  uint32_t& validBits) {
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice(), &n, nullptr);
+  std::vector<VkQueueFamilyProperties> families(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice(), &n, families.data());
+  validBits = ctx.queueFamily() < n ? families[ctx.queueFamily()].timestampValidBits : 0;
+  if (validBits == 0) return {};
+  VkQueryPoolCreateInfo ci = {VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  ci.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  ci.queryCount = count;
+  VkQueryPool pool = VK_NULL_HANDLE;
+  RTR_VK_CHECK(vkCreateQueryPool(ctx.device(), &ci, nullptr, &pool));
+  ctx.name(VK_OBJECT_TYPE_QUERY_POOL, pool, name);
+  return UniqueQueryPool(ctx, pool);
 }
 
 UniqueFence makeFence(const Context& ctx, const std::string& name) {

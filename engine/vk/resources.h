@@ -96,9 +96,16 @@ RTR_VK_HANDLE_OWNER(VkDescriptorPool, UniqueDescriptorPool)
 RTR_VK_HANDLE_OWNER(VkShaderModule, UniqueShaderModule)
 RTR_VK_HANDLE_OWNER(VkFence, UniqueFence)
 RTR_VK_HANDLE_OWNER(VkCommandBuffer, UniqueCommandBuffer)
+RTR_VK_HANDLE_OWNER(VkSemaphore, UniqueSemaphore)
+RTR_VK_HANDLE_OWNER(VkQueryPool, UniqueQueryPool)
 #undef RTR_VK_HANDLE_OWNER
 
 UniqueFence makeFence(const Context& ctx, const std::string& name);
 UniqueCommandBuffer makeCommandBuffer(const Context& ctx, const std::string& name);
+UniqueSemaphore makeSemaphore(const Context& ctx, const std::string& name); // binary
+// A pool of `count` timestamp queries; an empty owner when the queue family has no timestamps
+// (timestampValidBits == 0), `validBits` tells the caller how many low bits count.
+UniqueQueryPool makeTimestampPool(const Context& ctx, uint32_t count, const std::string& name,
+                                  uint32_t& validBits);
 
 } // namespace rtr::vk

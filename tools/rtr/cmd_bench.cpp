@@ -4,9 +4,11 @@
 // process, frames alternating engine/raw so both see the same machine noise; the ratio is of medians.
 // With --compare-backends the CPU reference backend renders the same recorded scene, alternating with the
 // Vulkan backend in the same way; the ratio is cpu/vulkan. `--backend cpu` alone times the CPU backend.
-// Prints one JSON line.
+// Prints one JSON line. `rtr bench reload FILE` and `rtr bench play FILE` time the playground
+// (bench_playground.h).
 #include "cmd_bench.h"
 
+#include "bench_playground.h"
 #include "frame_timer.h"
 #include "rawbench/raw_spheres.h"
 #include "scene/spheres_scene.h"
@@ -19,7 +21,11 @@ namespace rtr::cli {
 CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
   CLI::App* cmd =
       app.add_subcommand("bench", "Time a benchmark scene (not a test: report ratios of medians)");
-  cmd->add_option("scene", args.scene, "Benchmark scene: spheres")->capture_default_str();
+  cmd->add_option("scene", args.scene,
+                  "Benchmark: spheres | reload FILE (hot-reload latency) | play FILE (frame time)")
+      ->capture_default_str();
+  cmd->add_option("file", args.file, "The Shadertoy shader for reload / play");
+  cmd->add_option("--reloads", args.reloads, "reload: saves to time")->capture_default_str();
   cmd->add_option("--n", args.n, "Grid size N (N x N spheres): 8, 16 or 32")->capture_default_str();
   cmd->add_option("--variant", args.variant, "instanced (one instanced draw) | draws (one draw per sphere)")
       ->capture_default_str();
@@ -44,8 +50,11 @@ nlohmann::json summary(const FrameTimes& t) {
 } // namespace
 
 int runBench(const BenchArgs& args) {
+  if (args.scene == "reload") return runBenchReload(args);
+  if (args.scene == "play") return runBenchPlay(args);
   if (args.scene != "spheres")
-    return badInput("bench", "unknown benchmark scene '" + args.scene + "' (known: spheres)");
+    return badInput("bench", "unknown benchmark '" + args.scene + "' (known: spheres, reload, play)");
+  if (!args.file.empty()) return badInput("bench", "spheres takes no file");
   if (args.n != 8 && args.n != 16 && args.n != 32) return badInput("bench", "--n must be 8, 16 or 32");
   if (args.variant != "instanced" && args.variant != "draws")
     return badInput("bench", "--variant must be 'instanced' or 'draws'");

@@ -4,7 +4,9 @@
 namespace rtr::cli {
 
 struct BenchArgs {
-  std::string scene = "spheres";
+  std::string scene = "spheres"; // or "reload" / "play" with `file` (bench_playground.h)
+  std::string file;
+  int reloads = 20;
   int n = 16;
   std::string variant = "instanced";
   int samples = 1;

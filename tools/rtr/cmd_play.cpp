@@ -1,14 +1,23 @@
-// rtr play FILE -o OUT.png: the shader playground, headless (Shadertoy mode, Image pass only so far).
-// Frames 0..N-1 run at iTime = T + i/F; the last frame is written, or every frame for a %04d pattern.
-// Order, for the "nothing half-written" rule: options, output path, shader compile, device, then pixels;
-// each image goes to a temporary file that is renamed (core/image_io.h). A compile error prints the
-// compiler's messages with the source line and a caret (lines of the user's file) and exits 2, no file.
+// rtr play FILE [-o OUT.png]: the shader playground. The file picks the mode (playground/play_mode.h):
+// a Shadertoy shader (.glsl/.frag, channels from --channel0..3), a multipass program (a JSON or a
+// directory: Common, Buffers A-D, Image), or an effect (full-pipeline mode, play_pipeline.h). With -o it
+// runs headless: frames 0..N-1 at iTime = T + i/F; the last frame is written, or every frame for a %04d
+// pattern. Without -o it opens a window (play_window.h).
+// Order, for the "nothing half-written" rule: options, output path, program files (JSON, shaders,
+// channel images), device, then pixels; each image goes to a temporary file that is renamed
+// (core/image_io.h). A compile error prints the compiler's messages with the source line and a caret
+// (lines of the user's file) and exits 2, no file.
 #include "cmd_play.h"
 
 #include "core/image_io.h"
 #include "frame_sequence.h"
+#include "play_pipeline.h"
+#include "play_window.h"
+#include "playground/channel_textures.h"
 #include "playground/diagnostic_print.h"
 #include "playground/headless.h"
+#include "playground/multipass_compile.h"
+#include "playground/play_mode.h"
 #include "playground/shadertoy_source.h"
 #include "vk/context.h"
 
@@ -36,24 +45,47 @@ Result<glm::vec4> parseMouse(const std::string& text) {
   return m;
 }
 
-int printCompileErrors(const playground::ShadertoyCompile& c) {
-  std::fputs(playground::printDiagnostics(c.compilation.errors, c.fileName, c.source).c_str(), stderr);
-  const size_t n = c.compilation.errors.size();
-  std::fprintf(stderr, "rtr play: %s: %zu error%s, nothing written\n", c.fileName.c_str(), n,
-               n == 1 ? "" : "s");
+int printCompileErrors(const playground::MultipassCompile& c, const std::string& input) {
+  std::fputs(c.diagnostics().c_str(), stderr);
+  const size_t n = c.errorCount();
+  std::fprintf(stderr, "rtr play: %s: %zu error%s, nothing written\n", input.c_str(), n, n == 1 ? "" : "s");
   return kExitBadInput;
+}
+
+void printWarnings(const playground::MultipassCompile& c) {
+  for (const auto& p : c.passes)
+    if (p)
+      for (const auto& w : p->compilation.spirv.warnings)
+        std::fprintf(stderr, "%s\n", playground::printDiagnostic(w, p->fileName, p->source).c_str());
+}
+
+// The program's description: the file as a single Shadertoy pass with --channelN images, or a
+// multipass JSON/directory (which names its own channels).
+Result<playground::MultipassDesc> describe(const PlayArgs& args, playground::PlayMode mode) {
+  bool channelGiven = false;
+  for (const auto& c : args.channels) channelGiven |= !c.empty();
+  if (mode == playground::PlayMode::Shadertoy) return playground::singlePassDesc(args.input, args.channels);
+  if (channelGiven)
+    return makeError("--channel0..3 apply to a single Shadertoy shader; " + args.input +
+                     " is a multipass program: name its channels in its JSON");
+  std::error_code ec;
+  if (std::filesystem::is_directory(args.input, ec)) return playground::loadMultipassDirectory(args.input);
+  return playground::loadMultipassJson(args.input);
 }
 
 } // namespace
 
 CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args) {
-  CLI::App* cmd =
-      app.add_subcommand("play", "Shader playground: run a Shadertoy shader (mainImage) headless");
-  cmd->add_option("file", args.input, "Shadertoy shader (.glsl/.frag with mainImage)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "play",
+      "Shader playground: a Shadertoy shader, a multipass program or an effect, windowed or headless");
   cmd->add_option(
-         "-o,--output", args.output,
-         "Output image: .png (8-bit) or .exr (float); a pattern such as out_%04d.png writes every frame")
+         "file", args.input,
+         "Shadertoy shader (.glsl/.frag with mainImage), multipass JSON or directory, or effect JSON")
       ->required();
+  cmd->add_option("-o,--output", args.output,
+                  "Run headless and write the image: .png (8-bit) or .exr (float); a pattern such as "
+                  "out_%04d.png writes every frame. Without -o a window opens");
   cmd->add_option("--width", args.width, "Image width in pixels")->capture_default_str();
   cmd->add_option("--height", args.height, "Image height in pixels")->capture_default_str();
   cmd->add_option("--time", args.time, "iTime of frame 0 in seconds")->capture_default_str();
@@ -75,10 +107,22 @@ CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args) {
                   "Vulkan device: index or name substring (default: first non-CPU, else lavapipe)");
   cmd->add_flag("--validate", args.validate,
                 "Run under VK_LAYER_KHRONOS_validation; any message fails the command");
+  for (int c = 0; c < 4; ++c)
+    cmd->add_option("--channel" + std::to_string(c), args.channels[c],
+                    "iChannel" + std::to_string(c) +
+                        " of a Shadertoy shader: an image file (mipmapped, repeat, flipped upright) or a "
+                        "directory of cube faces px nx py ny pz nz");
+  cmd->add_option("--mesh", args.mesh, "Full-pipeline mode: the built-in mesh (default sphere)");
+  cmd->add_option("--screenshot", args.screenshot,
+                  "Windowed: run --frames frames on the headless clock, write the last as presented, exit");
+  cmd->add_option("--present", args.present, "Windowed: present mode fifo (default), mailbox or immediate");
+  cmd->add_flag("--no-ui", args.noUi, "Windowed: no overlay");
   return cmd;
 }
 
-int runPlay(const PlayArgs& args) {
+namespace {
+
+int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   playground::HeadlessClock clock;
   clock.width = args.width;
   clock.height = args.height;
@@ -105,13 +149,18 @@ int runPlay(const PlayArgs& args) {
   const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
   if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
 
-  const playground::ShadertoyCompile compiled = playground::compileShadertoyFile(args.input);
-  if (!compiled.ok()) return printCompileErrors(compiled);
-  for (const auto& w : compiled.compilation.spirv.warnings)
-    std::fprintf(stderr, "%s\n", playground::printDiagnostic(w, compiled.fileName, compiled.source).c_str());
+  auto desc = describe(args, mode);
+  if (!desc) return badInput("play", desc.error().message);
+  const playground::MultipassCompile compiled = playground::compileMultipass(*desc);
+  if (!compiled.ok()) return printCompileErrors(compiled, args.input);
+  printWarnings(compiled);
+  if (auto ok = playground::loadChannelTextures(*desc); !ok) return badInput("play", ok.error().message);
 
   auto ctx = vk::Context::create({args.device, args.validate, {}, {}});
   if (!ctx) return badInput("play", ctx.error().message);
+  auto program = playground::Multipass::create(**ctx, playground::makeProgram(*desc, compiled),
+                                               {uint32_t(clock.width), uint32_t(clock.height), format});
+  if (!program) return badInput("play", program.error().message);
   int rc = kExitOk;
   auto sink = [&](int frame, const Image& image) -> Result<void> {
     auto messages = (*ctx)->messages();
@@ -127,10 +176,23 @@ int runPlay(const PlayArgs& args) {
                 args.format.c_str(), frame, double(playground::inputsForFrame(clock, frame).time));
     return {};
   };
-  auto run = playground::runHeadless(**ctx, compiled.compilation.spirv.words, clock, format, sequence, sink);
+  auto run = playground::runHeadless(**program, clock, sequence, sink);
   if (rc != kExitOk) return rc;
   if (!run) return badInput("play", run.error().message);
   return kExitOk;
+}
+
+} // namespace
+
+int runPlay(const PlayArgs& args) {
+  auto mode = playground::detectPlayMode(args.input);
+  if (!mode) return badInput("play", mode.error().message);
+  if (*mode == playground::PlayMode::Effect) return runPlayPipeline(args);
+  if (args.output.empty()) return runPlayWindow(args);
+  for (const auto* windowOnly : {&args.screenshot, &args.present})
+    if (!windowOnly->empty())
+      return badInput("play", "--screenshot and --present are for the window; with -o the run is headless");
+  return runPlayHeadless(args, *mode);
 }
 
 } // namespace rtr::cli

@@ -16,9 +16,15 @@ struct PlayArgs {
   std::string format = "unorm";
   std::string device;
   bool validate = false;
+  std::string channels[4]; // --channel0..3 IMG: Shadertoy mode's iChannel images (multipass: in the JSON)
+  std::string mesh;        // --mesh NAME: full-pipeline mode's built-in mesh (play_pipeline.h)
+  std::string screenshot;  // --screenshot OUT.png: windowed mode writes frame --frames and exits
+  std::string present;     // --present fifo|mailbox|immediate: windowed mode's present mode
+  bool noUi = false;       // --no-ui: windowed mode without the overlay
 };
 
 CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args);
+// Dispatches on the file's mode (playground/play_mode.h) and on -o (headless) vs. the window.
 int runPlay(const PlayArgs& args);
 
 } // namespace rtr::cli

@@ -3,6 +3,7 @@
 #include "cmd_diff.h"
 #include "cmd_play.h"
 #include "cmd_render.h"
+#include "cmd_view.h"
 #include "common.h"
 
 #include <cstdio>
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App* diffCmd = addDiffCommand(app, diff);
   PlayArgs play;
   CLI::App* playCmd = addPlayCommand(app, play);
+  ViewArgs view;
+  CLI::App* viewCmd = addViewCommand(app, view);
 
   try {
     app.parse(argc, argv);
@@ -39,5 +42,6 @@ int main(int argc, char** argv) {
   if (benchCmd->parsed()) return runBench(bench);
   if (diffCmd->parsed()) return runDiff(diff);
   if (playCmd->parsed()) return runPlay(play);
+  if (viewCmd->parsed()) return runView(view);
   return kExitBadInput;
 }
