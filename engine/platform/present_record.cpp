@@ -1,6 +1,7 @@
 #include "platform/present_record.h"
 
 #include "core/image_convert.h"
+#include "vk/barriers.h"
 #include "vk/check.h"
 
 #include <algorithm>
@@ -13,37 +14,6 @@ namespace {
 
 bool bgra(VkFormat f) {
   return f == VK_FORMAT_B8G8R8A8_UNORM;
-}
-
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess) {
-  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = srcStage;
-  b.srcAccessMask = srcAccess;
-  b.dstStageMask = dstStage;
-  b.dstAccessMask = dstAccess;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
-
-void hostReadBarrier(VkCommandBuffer cmd) {
-  VkMemoryBarrier2 b = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-  b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  b.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  b.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.memoryBarrierCount = 1;
-  dep.pMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 constexpr VkPipelineStageFlags2 kTransfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
@@ -94,16 +64,16 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
   // srcStage = the acquire semaphore's wait stage, so the layout transition follows the acquire.
-  imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kTransfer, 0,
-               kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kTransfer,
+                   0, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   const uint32_t w = std::min(uint32_t(std::max(frame.width, 0)), t.extent.width);
   const uint32_t h = std::min(uint32_t(std::max(frame.height, 0)), t.extent.height);
   const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   if (w < t.extent.width || h < t.extent.height) { // letterbox: black where the frame does not reach
     const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
     vkCmdClearColorImage(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                 kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   }
   if (w > 0 && h > 0) {
     VkBufferImageCopy copy{};
@@ -113,19 +83,21 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
     vkCmdCopyBufferToImage(cmd, staging->buffer, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
   }
   if (before) {
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     copy.imageExtent = {t.extent.width, t.extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, (*before)->buffer, 1, &copy);
-    hostReadBarrier(cmd);
+    vk::hostReadBarrier(cmd);
     // Write-after-read on the image: the overlay must not draw before the copy has read it.
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, kColorOut, kColorRW);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT,
+                     kColorOut, kColorRW);
   } else {
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kColorOut, kColorRW);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     kColorOut, kColorRW);
   }
   VkRenderPassBeginInfo rp = {VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rp.renderPass = t.pass;
@@ -135,15 +107,15 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
   if (overlay) ImGui_ImplVulkan_RenderDrawData(overlay, cmd);
   vkCmdEndRenderPass(cmd);
   if (after) { // what the window shows, overlay included (README pictures): out of PRESENT_SRC and back
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                 kColorOut, kColorRW, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     kColorOut, kColorRW, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy copy{};
     copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     copy.imageExtent = {t.extent.width, t.extent.height, 1};
     vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, (*after)->buffer, 1, &copy);
-    hostReadBarrier(cmd);
-    imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
-                 kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    vk::hostReadBarrier(cmd);
+    vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                     kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
   }
   RTR_VK_CHECK(vkEndCommandBuffer(cmd));
 }

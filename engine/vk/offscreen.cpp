@@ -1,5 +1,6 @@
 #include "vk/offscreen.h"
 
+#include "vk/barriers.h"
 #include "vk/check.h"
 #include "vk/pipeline_tables.h"
 
@@ -16,28 +17,14 @@ bool formatSupports(const Context& ctx, VkFormat format, VkImageUsageFlags usage
   return r == VK_SUCCESS && (props.sampleCounts & VkSampleCountFlags(samples));
 }
 
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                  VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                  VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = srcStage;
-  b.srcAccessMask = srcAccess;
-  b.dstStageMask = dstStage;
-  b.dstAccessMask = dstAccess;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 constexpr VkPipelineStageFlags2 kColorStages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkPipelineStageFlags2 kDepthStages =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+
+// One level, one layer of `aspect`.
+VkImageSubresourceRange aspectRange(VkImageAspectFlags aspect) {
+  return {aspect, 0, 1, 0, 1};
+}
 
 } // namespace
 
@@ -98,19 +85,20 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const glm::vec4& clearColor, fl
   // Every frame starts from UNDEFINED (contents discarded). The source scope covers the previous frame's
   // attachment writes and readback copy, so repeated submissions of one command buffer are ordered.
   const VkPipelineStageFlags2 prevColor = kColorStages | VK_PIPELINE_STAGE_2_COPY_BIT;
-  imageBarrier(cmd, color_->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-               kColorStages, VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  imageBarrier(cmd, color_->image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kColorStages,
+               VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+               aspectRange(VK_IMAGE_ASPECT_COLOR_BIT));
   if (resolve_)
-    imageBarrier(cmd, resolve_->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 kColorStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    imageBarrier(cmd, resolve_->image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 prevColor, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kColorStages,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   if (depth_)
-    imageBarrier(cmd, depth_->image, depth_->aspect, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kDepthStages,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    imageBarrier(
+        cmd, depth_->image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+        kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kDepthStages,
+        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        aspectRange(depth_->aspect));
 
   VkRenderingAttachmentInfo color = {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = color_->view;
@@ -152,9 +140,9 @@ void OffscreenTarget::end(VkCommandBuffer cmd) const {
 
 void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
   const Image& src = resolve_ ? resolve_.get() : color_.get();
-  imageBarrier(cmd, src.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-               VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kColorStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-               VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  imageBarrier(cmd, src.image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+               kColorStages, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+               VK_ACCESS_2_TRANSFER_READ_BIT);
   VkBufferImageCopy region{};
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageExtent = {info_.width, info_.height, 1};

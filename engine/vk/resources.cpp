@@ -1,5 +1,6 @@
 #include "vk/resources.h"
 
+#include "vk/barriers.h"
 #include "vk/check.h"
 
 #include <cstring>
@@ -58,15 +59,8 @@ UniqueBuffer makeDeviceBuffer(const Context& ctx, const void* data, VkDeviceSize
     VkBufferCopy region = {0, 0, size};
     vkCmdCopyBuffer(cmd, staging->buffer, dst->buffer, 1, &region);
     // Make the copy visible to every later read; the queue wait orders the submission itself.
-    VkMemoryBarrier2 mb = {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    mb.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-    VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &mb;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
   });
   return dst;
 }

@@ -1,5 +1,6 @@
 #include "vk/texture.h"
 
+#include "vk/barriers.h"
 #include "vk/check.h"
 
 #include <cstring>
@@ -188,20 +189,8 @@ struct Transition {
 };
 
 void transition(VkCommandBuffer cmd, VkImage image, uint32_t layers, const Transition& t) {
-  VkImageMemoryBarrier2 b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = t.srcStage;
-  b.srcAccessMask = t.srcAccess;
-  b.dstStageMask = t.dstStage;
-  b.dstAccessMask = t.dstAccess;
-  b.oldLayout = t.from;
-  b.newLayout = t.to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, t.baseLevel, t.levelCount, 0, layers};
-  VkDependencyInfo dep = {VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  imageBarrier(cmd, image, t.from, t.to, t.srcStage, t.srcAccess, t.dstStage, t.dstAccess,
+               {VK_IMAGE_ASPECT_COLOR_BIT, t.baseLevel, t.levelCount, 0, layers});
 }
 
 // One primary command buffer, submitted with a fence and waited on.

@@ -1,6 +1,9 @@
 #include "render_fixture.h"
 
+#include "scene/meshes.h"
+
 #include <array>
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
 namespace rtr::render {
@@ -74,6 +77,23 @@ void RenderFixture::TearDown() {
   EXPECT_LE(messages.size(), before) << messages.size() - before
                                      << " validation message(s) during this test, first: "
                                      << (messages.size() > before ? messages[before] : "");
+}
+
+scene::Scene cubeScene() {
+  scene::Scene s;
+  s.meshes.push_back(scene::makeCube(1.0f));
+  scene::Material m;
+  m.baseColor = {0.9f, 0.5f, 0.2f, 1.0f};
+  s.materials.push_back(m);
+  scene::Object o;
+  o.mesh = 0;
+  o.material = 0;
+  o.transforms = {glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(0.3f, 1.0f, 0.1f))};
+  s.objects.push_back(o);
+  scene::Camera c;
+  c.cameraToWorld = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 4));
+  s.cameras.push_back(c);
+  return s;
 }
 
 scene::Scene RenderFixture::loadAsset(const std::string& relativePath) {

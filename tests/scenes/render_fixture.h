@@ -66,6 +66,9 @@ std::string backendParamName(const ::testing::TestParamInfo<render::Backend>& in
   INSTANTIATE_TEST_SUITE_P(, suite, ::testing::Values(render::Backend::Vulkan, render::Backend::Cpu),        \
                            backendParamName)
 
+// One lit orange cube, turned so three faces show, in the middle of the frame; camera at +Z looking at it.
+scene::Scene cubeScene();
+
 // The image-test frame: small, so the suite stays fast on two cores.
 inline render::FrameOptions smallFrame(int samples = 1) {
   render::FrameOptions f;

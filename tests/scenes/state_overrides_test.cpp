@@ -12,23 +12,6 @@
 namespace rtr::test {
 namespace {
 
-scene::Scene cubeScene() {
-  scene::Scene s;
-  s.meshes.push_back(scene::makeCube(1.0f));
-  scene::Material m;
-  m.baseColor = {0.9f, 0.5f, 0.2f, 1.0f};
-  s.materials.push_back(m);
-  scene::Object o;
-  o.mesh = 0;
-  o.material = 0;
-  o.transforms = {glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(0.3f, 1.0f, 0.1f))};
-  s.objects.push_back(o);
-  scene::Camera c;
-  c.cameraToWorld = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 4));
-  s.cameras.push_back(c);
-  return s;
-}
-
 render::FrameOptions greyFrame() {
   render::FrameOptions f = smallFrame();
   f.clear = glm::vec4(0.2f, 0.2f, 0.2f, 1.0f);
