@@ -217,4 +217,17 @@ Result<Image> EffectPlayer::render(const render::FrameOptions& frame, float time
   return renderer_.render(scene_, frame);
 }
 
+Result<Image> EffectPlayer::render(const render::FrameOptions& frame, float time,
+                                   const scene::Camera& camera) {
+  if (!loaded_) return makeError(file_.string() + ": no effect loaded");
+  if (auto posed = scene::poseAt(scene_, time); !posed) return posed.error();
+  // The camera joins the scene for this frame only, so reloads and the scene's own cameras are untouched.
+  render::FrameOptions f = frame;
+  f.camera = int(scene_.cameras.size());
+  scene_.cameras.push_back(camera);
+  auto image = renderer_.render(scene_, f);
+  scene_.cameras.pop_back();
+  return image;
+}
+
 } // namespace rtr::playground

@@ -86,6 +86,10 @@ public:
 
   // Renders the current effect (the scene posed at `time` seconds); Error before a successful load.
   Result<Image> render(const render::FrameOptions& frame, float time = 0.0f);
+  // The same from `camera` instead of the scene's choice (the window's orbit camera).
+  Result<Image> render(const render::FrameOptions& frame, float time, const scene::Camera& camera);
+  // The scene the effect is shown on (for the window's framing and camera bounds).
+  const scene::Scene& scene() const { return scene_; }
 
   // The files of the last load attempt (also a failed one, so fixing an included file reloads).
   const std::vector<std::filesystem::path>& watchedFiles() const { return watched_; }

@@ -22,11 +22,11 @@ Result<void> runHeadless(const vk::Context& ctx, std::span<const uint32_t> fragm
 }
 
 Result<void> runHeadless(Multipass& program, const HeadlessClock& clock, bool everyFrame,
-                         const FrameSink& sink) {
+                         const FrameSink& sink, std::span<const std::span<const std::byte>> userUniforms) {
   RTR_TRY(check(clock));
   for (int i = 0; i < clock.frames; ++i) {
     const bool wanted = everyFrame || i == clock.frames - 1;
-    rtr::Image image = program.render(inputsForFrame(clock, i), wanted);
+    rtr::Image image = program.render(inputsForFrame(clock, i), wanted, userUniforms);
     if (wanted) RTR_TRY(sink(i, image));
   }
   return {};

@@ -24,9 +24,11 @@ Result<void> runHeadless(const vk::Context& ctx, std::span<const uint32_t> fragm
                          const FrameSink& sink);
 
 // The same for a multipass program already created at the clock's size (buffers keep their content
-// between calls; restart() first for a fresh run).
+// between calls; restart() first for a fresh run), with each pass's user-uniform bytes (as
+// Multipass::render takes them; program_load.h's ProgramUniforms gives the files' defaults).
 Result<void> runHeadless(Multipass& program, const HeadlessClock& clock, bool everyFrame,
-                         const FrameSink& sink);
+                         const FrameSink& sink,
+                         std::span<const std::span<const std::byte>> userUniforms = {});
 
 // The image as it goes into `path`: for 8-bit files (.png, .jpg) a float frame is quantised as it is
 // (value * 255, clamped, rounded; no sRGB encode, as Shadertoy shows the Image pass's values unencoded);

@@ -92,6 +92,8 @@ TEST(PlayCli, BadOptionsAreOneLineExitTwo) {
       {"play", src, "-o", (dir / "f_%d_%d.png").string()},
       {"play", (dir / "missing.glsl").string(), "-o", out},
       {"play", src},
+      {"play", src, "-o", out, "--screenshot-ui"},      // window-only options with -o
+      {"play", src, "-o", out, "--present", "mailbox"}, //
   };
   for (const auto& args : cases) {
     CliRun r = runCli(args);

@@ -12,12 +12,14 @@
 #include "core/image_io.h"
 #include "frame_sequence.h"
 #include "play_pipeline.h"
+#include "play_surface.h"
 #include "play_window.h"
 #include "playground/channel_textures.h"
 #include "playground/diagnostic_print.h"
 #include "playground/headless.h"
 #include "playground/multipass_compile.h"
 #include "playground/play_mode.h"
+#include "playground/program_load.h"
 #include "playground/shadertoy_source.h"
 #include "vk/context.h"
 
@@ -43,34 +45,6 @@ Result<glm::vec4> parseMouse(const std::string& text) {
   if (n != 4 || text.back() == ',')
     return makeError("--mouse " + text + ": expected x,y,cx,cy (pixels, as Shadertoy's iMouse)");
   return m;
-}
-
-int printCompileErrors(const playground::MultipassCompile& c, const std::string& input) {
-  std::fputs(c.diagnostics().c_str(), stderr);
-  const size_t n = c.errorCount();
-  std::fprintf(stderr, "rtr play: %s: %zu error%s, nothing written\n", input.c_str(), n, n == 1 ? "" : "s");
-  return kExitBadInput;
-}
-
-void printWarnings(const playground::MultipassCompile& c) {
-  for (const auto& p : c.passes)
-    if (p)
-      for (const auto& w : p->compilation.spirv.warnings)
-        std::fprintf(stderr, "%s\n", playground::printDiagnostic(w, p->fileName, p->source).c_str());
-}
-
-// The program's description: the file as a single Shadertoy pass with --channelN images, or a
-// multipass JSON/directory (which names its own channels).
-Result<playground::MultipassDesc> describe(const PlayArgs& args, playground::PlayMode mode) {
-  bool channelGiven = false;
-  for (const auto& c : args.channels) channelGiven |= !c.empty();
-  if (mode == playground::PlayMode::Shadertoy) return playground::singlePassDesc(args.input, args.channels);
-  if (channelGiven)
-    return makeError("--channel0..3 apply to a single Shadertoy shader; " + args.input +
-                     " is a multipass program: name its channels in its JSON");
-  std::error_code ec;
-  if (std::filesystem::is_directory(args.input, ec)) return playground::loadMultipassDirectory(args.input);
-  return playground::loadMultipassJson(args.input);
 }
 
 } // namespace
@@ -99,10 +73,9 @@ CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args) {
       "--date", args.date,
       "iDate at iTime 0 as YYYY-MM-DD[THH:MM[:SS]] (default 2000-01-01T00:00:00; advances with iTime)");
   cmd->add_option(
-         "--format", args.format,
-         "Colour target: unorm (R8G8B8A8_UNORM, as Shadertoy), srgb (R8G8B8A8_SRGB, encodes) or float "
-         "(R16G16B16A16_SFLOAT)")
-      ->capture_default_str();
+      "--format", args.format,
+      "Colour target: unorm (R8G8B8A8_UNORM, as Shadertoy; the default), srgb (R8G8B8A8_SRGB, encodes; "
+      "the default for effect files) or float (R16G16B16A16_SFLOAT)");
   cmd->add_option("--device", args.device,
                   "Vulkan device: index or name substring (default: first non-CPU, else lavapipe)");
   cmd->add_flag("--validate", args.validate,
@@ -117,6 +90,8 @@ CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args) {
                   "Windowed: run --frames frames on the headless clock, write the last as presented, exit");
   cmd->add_option("--present", args.present, "Windowed: present mode fifo (default), mailbox or immediate");
   cmd->add_flag("--no-ui", args.noUi, "Windowed: no overlay");
+  cmd->add_flag("--screenshot-ui", args.screenshotUi,
+                "Windowed: screenshots (--screenshot, F12) include the overlay, for documentation pictures");
   return cmd;
 }
 
@@ -149,16 +124,16 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
   if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
 
-  auto desc = describe(args, mode);
-  if (!desc) return badInput("play", desc.error().message);
-  const playground::MultipassCompile compiled = playground::compileMultipass(*desc);
-  if (!compiled.ok()) return printCompileErrors(compiled, args.input);
-  printWarnings(compiled);
-  if (auto ok = playground::loadChannelTextures(*desc); !ok) return badInput("play", ok.error().message);
+  // The same load as the window's (playground/program_load.h): description, compile, channel images.
+  const playground::ProgramBuild built = playground::buildProgram(args.input, mode, args.channels);
+  if (!built.ok()) return printBuildErrors(built, args.input);
+  std::fputs(built.warnings().c_str(), stderr);
+  playground::ProgramUniforms uniforms; // the files' defaults for the user uniforms
+  uniforms.update(built.compiled);
 
   auto ctx = vk::Context::create({args.device, args.validate, {}, {}});
   if (!ctx) return badInput("play", ctx.error().message);
-  auto program = playground::Multipass::create(**ctx, playground::makeProgram(*desc, compiled),
+  auto program = playground::Multipass::create(**ctx, built.program(),
                                                {uint32_t(clock.width), uint32_t(clock.height), format});
   if (!program) return badInput("play", program.error().message);
   int rc = kExitOk;
@@ -176,7 +151,7 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
                 args.format.c_str(), frame, double(playground::inputsForFrame(clock, frame).time));
     return {};
   };
-  auto run = playground::runHeadless(**program, clock, sequence, sink);
+  auto run = playground::runHeadless(**program, clock, sequence, sink, uniforms.bytes());
   if (rc != kExitOk) return rc;
   if (!run) return badInput("play", run.error().message);
   return kExitOk;
@@ -184,14 +159,22 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
 
 } // namespace
 
-int runPlay(const PlayArgs& args) {
-  auto mode = playground::detectPlayMode(args.input);
+int runPlay(const PlayArgs& given) {
+  auto mode = playground::detectPlayMode(given.input);
   if (!mode) return badInput("play", mode.error().message);
+  PlayArgs args = given;
+  // Shadertoy shows the Image pass's values unencoded; an effect computes linear radiance, which an sRGB
+  // target encodes, as `rtr render` does.
+  if (args.format.empty()) args.format = *mode == playground::PlayMode::Effect ? "srgb" : "unorm";
+  if (!args.output.empty()) {
+    for (const auto* windowOnly : {&args.screenshot, &args.present})
+      if (!windowOnly->empty())
+        return badInput("play", "--screenshot and --present are for the window; with -o the run is headless");
+    if (args.screenshotUi) // --no-ui is accepted: a headless run has no overlay anyway
+      return badInput("play", "--screenshot-ui is for the window; with -o the run is headless");
+  }
   if (*mode == playground::PlayMode::Effect) return runPlayPipeline(args);
   if (args.output.empty()) return runPlayWindow(args);
-  for (const auto* windowOnly : {&args.screenshot, &args.present})
-    if (!windowOnly->empty())
-      return badInput("play", "--screenshot and --present are for the window; with -o the run is headless");
   return runPlayHeadless(args, *mode);
 }
 

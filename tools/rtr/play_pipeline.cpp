@@ -1,9 +1,9 @@
-// rtr play EFFECT.json -o OUT.png: the playground's full-pipeline mode, headless. Frames are rendered as
-// rtr render renders scenes (same renderer, same file writing: an sRGB target is encoded, a float target
-// goes to .exr as it is); frame i is at t = T + i/F (the scene's animations with --mesh FILE), the last
-// frame is written, or every frame for a %04d pattern.
-// Order, for the "nothing half-written" rule: options, output path, effect JSON and shader compile, mesh
-// or scene, device, then pixels; images go to a temporary file that is renamed (core/image_io.h).
+// rtr play EFFECT.json -o OUT.png: the playground's full-pipeline mode, headless (the window is
+// play_pipeline_window.cpp). Frames are rendered as rtr render renders scenes (same renderer, same file
+// writing: an sRGB target is encoded, a float target goes to .exr as it is); frame i is at t = T + i/F
+// (the scene's animations with --mesh FILE), the last frame is written, or every frame for a %04d pattern.
+// Order, for the "nothing half-written" rule: options, output path, mesh, effect JSON and shader compile,
+// device, then pixels; images go to a temporary file that is renamed (core/image_io.h).
 #include "play_pipeline.h"
 
 #include "core/image_io.h"
@@ -37,33 +37,29 @@ int printCompileErrors(const playground::EffectPlayer::Load& load, const std::st
 
 } // namespace
 
-int runPlayPipeline(const PlayArgs& args) {
+Result<EffectSetup> effectOptions(const PlayArgs& args) {
   if (!args.mouse.empty() || !args.date.empty())
-    return badInput("play", "--mouse and --date are Shadertoy inputs; " + args.input +
-                                " is an effect file (full-pipeline mode)");
-  if (args.output.empty())
-    return badInput("play", args.input + ": full-pipeline mode runs headless only so far: give -o OUT.png");
-  playground::HeadlessClock clock; // the same checks and time rule as Shadertoy mode
-  clock.width = args.width;
-  clock.height = args.height;
-  clock.startTime = args.time;
-  clock.frames = args.frames;
-  clock.fps = args.fps;
-  if (auto ok = playground::check(clock); !ok) return badInput("play", ok.error().message);
-  render::FrameOptions frame;
-  frame.width = args.width;
-  frame.height = args.height;
-  if (!gfx::parse(args.format, frame.format))
-    return badInput("play", "--format " + args.format + ": expected unorm, srgb or float");
-  const bool sequence = args.output.find('%') != std::string::npos;
-  if (sequence)
-    if (auto ok = checkFramePattern(args.output); !ok) return badInput("play", ok.error().message);
-  const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
-  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
+    return makeError("--mouse and --date are Shadertoy inputs; " + args.input +
+                     " is an effect file (full-pipeline mode)");
+  EffectSetup s;
+  s.clock.width = args.width; // the same checks and time rule as Shadertoy mode
+  s.clock.height = args.height;
+  s.clock.startTime = args.time;
+  s.clock.frames = args.frames;
+  s.clock.fps = args.fps;
+  RTR_TRY(playground::check(s.clock));
+  s.frame.width = args.width;
+  s.frame.height = args.height;
+  if (!gfx::parse(args.format, s.frame.format))
+    return makeError("--format " + args.format + ": expected unorm, srgb or float");
+  s.subject = subjectFor(args.mesh);
+  return s;
+}
 
-  const playground::EffectSubject subject = subjectFor(args.mesh);
-  if (subject.scene.empty())
-    if (auto mesh = playground::builtinMesh(subject.mesh); !mesh) return badInput("play", mesh.error().message);
+int loadEffect(const PlayArgs& args, EffectSetup& setup) {
+  if (setup.subject.scene.empty())
+    if (auto mesh = playground::builtinMesh(setup.subject.mesh); !mesh)
+      return badInput("play", mesh.error().message);
   auto check = playground::checkEffect(args.input);
   if (check && !check->ok()) {
     playground::EffectPlayer::Load failed;
@@ -75,19 +71,34 @@ int runPlayPipeline(const PlayArgs& args) {
   for (const auto& s : check->stages)
     for (const auto& w : s.compilation.spirv.warnings)
       std::fprintf(stderr, "%s\n", shader::formatDiagnostic(w).c_str());
+  setup.check = std::move(*check);
+  return kExitOk;
+}
+
+int runPlayPipeline(const PlayArgs& args) {
+  auto setup = effectOptions(args);
+  if (!setup) return badInput("play", setup.error().message);
+  if (args.output.empty()) return runPlayPipelineWindow(args, *setup);
+  const playground::HeadlessClock& clock = setup->clock;
+  const bool sequence = args.output.find('%') != std::string::npos;
+  if (sequence)
+    if (auto ok = checkFramePattern(args.output); !ok) return badInput("play", ok.error().message);
+  const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
+  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
+  if (int rc = loadEffect(args, *setup); rc != kExitOk) return rc;
 
   render::RendererOptions options;
   options.device = args.device;
   options.validate = args.validate;
   auto renderer = render::Renderer::create(options);
   if (!renderer) return badInput("play", renderer.error().message);
-  playground::EffectPlayer player(**renderer, args.input, subject);
-  if (auto load = player.apply(std::move(check)); !load.ok) return badInput("play", load.errorLine);
+  playground::EffectPlayer player(**renderer, args.input, setup->subject);
+  if (auto load = player.apply(std::move(*setup->check)); !load.ok) return badInput("play", load.errorLine);
 
   // Effects have no feedback between frames: only the frames that are written are rendered.
   for (int i = sequence ? 0 : clock.frames - 1; i < clock.frames; ++i) {
     const double t = clock.startTime + double(i) / clock.fps;
-    auto image = player.render(frame, float(t));
+    auto image = player.render(setup->frame, float(t));
     if (!image) return badInput("play", image.error().message);
     if (int rc = reportValidation("play", **renderer); rc != kExitOk) return rc;
     const std::string path = sequence ? framePath(args.output, i) : args.output;

@@ -1,28 +1,24 @@
-// Windowed rtr play: window + presenter + ImGui overlay around the playground's Image pass (see
-// play_window.h). Order, as headless: options, screenshot path, shader compile, then display and device.
+// Windowed rtr play for Shadertoy and multipass programs: window + presenter + ImGui overlay around a
+// playground::Multipass (see play_window.h). Order, as headless: options, screenshot path, the program
+// (description, compile, channel images), then display and device.
 #include "play_window.h"
 
 #include "core/image_io.h"
-#include "platform/imgui_layer.h"
-#include "platform/presenter.h"
-#include "platform/window.h"
-#include "playground/diagnostic_print.h"
+#include "play_overlay.h"
+#include "play_surface.h"
 #include "playground/headless.h"
+#include "playground/headless_clock.h"
+#include "playground/keyboard_texture.h"
 #include "playground/live_shader.h"
-#include "playground/shadertoy_source.h"
-#include "vk/context.h"
+#include "playground/multipass.h"
+#include "playground/play_mode.h"
+#include "playground/program_load.h"
 
 #include <GLFW/glfw3.h>
-#include <cctype>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
-#include <filesystem>
-#include <imgui.h>
 #include <optional>
-#include <sstream>
 
 namespace rtr::cli {
 namespace {
@@ -37,22 +33,6 @@ Result<glm::vec4> parseMouse(const std::string& text) {
     return makeError("--mouse " + text + ": expected x,y,cx,cy (pixels, as Shadertoy's iMouse)");
   for (int i = 0; i < 4; ++i) m[i] = v[i];
   return m;
-}
-
-struct ResizeAt {
-  int frame = 0, width = 0, height = 0;
-};
-
-// The test hook RTR_PLAY_RESIZE_AT=F:WxH (absent: nothing).
-Result<std::optional<ResizeAt>> resizeHook() {
-  const char* env = std::getenv("RTR_PLAY_RESIZE_AT");
-  if (!env || !*env) return std::optional<ResizeAt>{};
-  ResizeAt r;
-  char tail = 0;
-  if (std::sscanf(env, "%d:%dx%d%c", &r.frame, &r.width, &r.height, &tail) != 3 || r.frame < 0 ||
-      r.width <= 0 || r.height <= 0)
-    return makeError(std::string("RTR_PLAY_RESIZE_AT=") + env + ": expected F:WxH");
-  return std::optional<ResizeAt>(r);
 }
 
 // Shadertoy's iMouse from the left button: xy follow the cursor while it is held, zw hold the click
@@ -84,84 +64,34 @@ glm::vec4 liveDate(const playground::CalendarDate* fixed, double time) {
           float(local.tm_hour * 3600 + local.tm_min * 60 + local.tm_sec)};
 }
 
-std::string nextScreenshotName() {
-  for (int i = 0; i < 10000; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "rtr-play-%04d.png", i);
-    if (!std::filesystem::exists(name)) return name;
-  }
-  return "rtr-play-9999.png";
-}
-
-struct Overlay {
-  double frameMs = 0.0;
-  std::string errors;
-  std::string status; // e.g. "wrote rtr-play-0000.png"
-};
-
-void drawOverlay(const Overlay& o, const playground::ShadertoyInputs& in, bool paused, const char* mode) {
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.6f);
-  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings;
-  if (ImGui::Begin("rtr play", nullptr, flags)) {
-    ImGui::Text("%.2f ms/frame (%.0f fps)  %s", o.frameMs, o.frameMs > 0 ? 1000.0 / o.frameMs : 0.0, mode);
-    ImGui::Text("iTime %.3f  iFrame %d  %dx%d%s", double(in.time), in.frame, int(in.resolution.x),
-                int(in.resolution.y), paused ? "  (paused)" : "");
-    ImGui::TextDisabled("Space pause  R restart  F12 screenshot  Esc quit");
-    if (!o.status.empty()) ImGui::TextUnformatted(o.status.c_str());
-  }
-  ImGui::End();
-  if (o.errors.empty()) return;
-  ImGui::SetNextWindowPos(ImVec2(8, 96), ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.8f);
-  if (ImGui::Begin("errors", nullptr, flags)) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-    ImGui::TextUnformatted(o.errors.c_str());
-    ImGui::PopStyleColor();
-  }
-  ImGui::End();
-}
-
-int printCompileErrors(const playground::ShadertoyCompile& c) {
-  std::fputs(playground::printDiagnostics(c.compilation.errors, c.fileName, c.source).c_str(), stderr);
-  const size_t n = c.compilation.errors.size();
-  std::fprintf(stderr, "rtr play: %s: %zu error%s, nothing written\n", c.fileName.c_str(), n,
-               n == 1 ? "" : "s");
-  return kExitBadInput;
-}
-
-// Prints the validation messages; kExitFailure when there are any.
-int validationResult(const vk::Context& ctx) {
-  const auto messages = ctx.messages();
-  if (messages.empty()) return kExitOk;
-  for (const auto& m : messages) std::fprintf(stderr, "rtr play: %s\n", m.c_str());
-  std::fprintf(stderr, "rtr play: failed: %zu validation message(s)\n", messages.size());
-  return kExitFailure;
-}
-
-// Everything the frame loop needs, in the order it was made (destroyed in reverse: ImGui before the
-// presenter, the presenter's surface before the instance, the window last).
+// Everything the frame loop needs. The surface is declared first so the Multipass (a device user) goes
+// before the device.
 struct Session {
   const PlayArgs& args;
-  std::unique_ptr<platform::Window> window;
-  std::unique_ptr<vk::Context> ctx;
-  std::unique_ptr<platform::Presenter> presenter;
-  std::unique_ptr<platform::ImGuiLayer> ui;
-  std::unique_ptr<playground::LiveShader> live; // interactive only
-  std::vector<uint32_t> spirv;                  // the last good build
-  std::unique_ptr<playground::ImagePass> pass;
+  PlaySurface surface;
+  playground::PlayMode mode = playground::PlayMode::Shadertoy;
+  std::unique_ptr<playground::LiveShader> live;         // interactive only
+  std::shared_ptr<const playground::ProgramBuild> good; // the last good build
+  std::unique_ptr<playground::Multipass> pass;
+  playground::ProgramUniforms uniforms;
   gfx::ColorFormat format = gfx::ColorFormat::RGBA8_UNORM;
-  platform::PresentMode mode = platform::PresentMode::Fifo;
   std::optional<ResizeAt> resize;
-  playground::HeadlessClock clock; // screenshot mode's inputs (and --mouse/--date)
+  std::multimap<int, int> scriptedKeys; // RTR_PLAY_KEYS
+  playground::HeadlessClock clock;      // screenshot mode's inputs (and --mouse/--date); size = the pass's
   bool fixedDate = false;
+  bool screenshotMode() const { return !args.screenshot.empty(); }
 };
 
-Result<void> ensurePass(Session& s, glm::ivec2 size, bool rebuild) {
-  if (!rebuild && s.pass && s.clock.width == size.x && s.clock.height == size.y) return {};
+Result<std::unique_ptr<playground::Multipass>> createPass(const Session& s, glm::ivec2 size) {
+  return playground::Multipass::create(*s.surface.ctx, s.good->program(),
+                                       {uint32_t(size.x), uint32_t(size.y), s.format});
+}
+
+// The pass at the framebuffer size (a new size recreates it: Multipass buffers are not resized).
+Result<void> ensurePass(Session& s, glm::ivec2 size) {
+  if (s.pass && s.clock.width == size.x && s.clock.height == size.y) return {};
   s.pass.reset();
-  auto pass = playground::ImagePass::create(*s.ctx, {uint32_t(size.x), uint32_t(size.y), s.format}, s.spirv);
+  auto pass = createPass(s, size);
   if (!pass) return pass.error();
   s.pass = std::move(*pass);
   s.clock.width = size.x;
@@ -169,27 +99,32 @@ Result<void> ensurePass(Session& s, glm::ivec2 size, bool rebuild) {
   return {};
 }
 
-// A new build from the worker: swap the pass when it compiled, keep the last good one otherwise.
-Result<void> pollReload(Session& s, Overlay& overlay) {
-  if (!s.live) return {};
+// A new build from the worker: swap the program when it compiled and its pass could be made, keep the
+// last good one otherwise (its messages go to the overlay; LiveShader printed them on stderr).
+void pollReload(Session& s, OverlayText& overlay) {
+  if (!s.live) return;
   auto u = s.live->poll();
-  if (!u) return {};
+  if (!u) return;
   overlay.errors = u->ok ? std::string() : u->messages;
-  if (!u->ok) return {};
-  s.spirv = u->as<playground::ShadertoyCompile>()->compilation.spirv.words;
-  return ensurePass(s, {s.clock.width, s.clock.height}, /*rebuild=*/true);
-}
-
-bool eightBitFile(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+  if (!u->ok) return;
+  auto previous = s.good;
+  s.good = u->as<playground::ProgramBuild>();
+  auto pass = createPass(s, {s.clock.width, s.clock.height});
+  if (!pass) {
+    s.good = previous;
+    overlay.errors = pass.error().message;
+    std::fprintf(stderr, "rtr play: %s\n", pass.error().message.c_str());
+    return;
+  }
+  s.pass = std::move(*pass);
+  s.uniforms.update(s.good->compiled);
 }
 
 // The frame loop's state between frames.
 struct LoopState {
   MouseInput mouse;
-  Overlay overlay;
+  OverlayText overlay;
+  FrameTime frameTime;
   playground::ShadertoyInputs inputs;
   rtr::Image image; // the last rendered frame (shown again while paused)
   bool paused = false, screenshotKey = false;
@@ -198,21 +133,41 @@ struct LoopState {
   Clock::time_point last = Clock::now();
 };
 
+void restart(Session& s, LoopState& l) {
+  l.frame = 0;
+  l.time = s.args.time;
+  s.pass->restart();
+}
+
 void handleKeys(Session& s, LoopState& l) {
-  const platform::InputState& in = s.window->input();
+  const platform::InputState& in = s.surface.window->input();
   if (in.uiWantsKeyboard) return;
   for (int key : in.keysPressed) {
-    if (key == GLFW_KEY_ESCAPE) s.window->requestClose();
-    if (key == GLFW_KEY_SPACE) l.paused = !l.paused;
-    if (key == GLFW_KEY_BACKSPACE || key == GLFW_KEY_R) l.frame = 0, l.time = s.args.time;
+    if (key == GLFW_KEY_ESCAPE) s.surface.window->requestClose();
+    if (key == GLFW_KEY_F6) l.paused = !l.paused;
+    if (key == GLFW_KEY_F5) restart(s, l);
     if (key == GLFW_KEY_F12) l.screenshotKey = true;
   }
 }
 
+// Shadertoy's keyboard texture from this frame's keys (none while ImGui has the keyboard). With
+// --screenshot only the scripted keys count (they are never held), so a run equals headless without them.
+void updateKeyboard(Session& s) {
+  const platform::InputState& in = s.surface.window->input();
+  std::vector<int> held, pressed;
+  if (!in.uiWantsKeyboard) {
+    if (!s.screenshotMode())
+      for (int key : playground::KeyboardTexture::mappedGlfwKeys())
+        if (in.keyDown(key)) held.push_back(key);
+    pressed = in.keysPressed;
+  }
+  s.pass->keyboard().update(held, pressed);
+}
+
 // Screenshot mode: the headless clock's frame. Interactive: real time, mouse, date.
 playground::ShadertoyInputs frameInputs(Session& s, LoopState& l, double dt) {
-  if (!s.args.screenshot.empty()) return playground::inputsForFrame(s.clock, l.frame);
-  l.mouse.update(s.window->input(), s.clock.height);
+  if (s.screenshotMode()) return playground::inputsForFrame(s.clock, l.frame);
+  l.mouse.update(s.surface.window->input(), s.clock.height);
   playground::ShadertoyInputs in = playground::inputsForFrame(s.clock, 0);
   in.time = float(l.time);
   in.timeDelta = float(dt);
@@ -223,61 +178,74 @@ playground::ShadertoyInputs frameInputs(Session& s, LoopState& l, double dt) {
   return in;
 }
 
-// --screenshot: frame N-1 as the window showed it (8-bit files) or the pass's image (float files).
-int writeScreenshot(Session& s, const LoopState& l, const rtr::Image& shown) {
+ImDrawData* drawUi(Session& s, LoopState& l) {
+  if (!s.surface.ui) return nullptr;
+  char state[128];
+  std::snprintf(state, sizeof state, "iTime %.3f  iFrame %d  %dx%d%s", double(l.inputs.time), l.inputs.frame,
+                int(l.inputs.resolution.x), int(l.inputs.resolution.y), l.paused ? "  (paused)" : "");
+  l.overlay.frameMs = l.frameTime.ms;
+  l.overlay.presentMode = platform::presentModeName(s.surface.mode);
+  l.overlay.lines = {state};
+  l.overlay.help = "F5 restart  F6 pause  F12 screenshot  Esc quit";
+  drawPlayOverlay(l.overlay, &s.uniforms); // also in screenshots: no input, so the values stay
+  return s.surface.ui->render();
+}
+
+// F12 and --screenshot after the frame was presented. kExitOk to go on.
+int screenshots(Session& s, LoopState& l, const rtr::Image& shown, bool finalFrame) {
+  if (l.screenshotKey && !shown.empty()) {
+    const std::string name = nextScreenshotName();
+    auto ok = writeImage(name, shown);
+    l.overlay.status = ok ? "wrote " + name : ok.error().message;
+    std::printf("%s\n", l.overlay.status.c_str());
+    l.screenshotKey = false;
+  }
+  if (!finalFrame) return kExitOk;
+  if (shown.empty()) return badInput("play", "the window was minimised at the screenshot frame");
   const std::filesystem::path out = s.args.screenshot;
-  if (shown.width != l.image.width || shown.height != l.image.height)
-    return badInput("play", "the window shows " + std::to_string(shown.width) + "x" +
-                                std::to_string(shown.height) + ", not the frame's " +
-                                std::to_string(l.image.width) + "x" + std::to_string(l.image.height) +
-                                "; nothing written");
-  auto ok = writeImage(out, eightBitFile(out) ? shown : playground::imageForFile(l.image, out));
-  if (!ok) return badInput("play", ok.error().message);
+  if (auto ok = writeScreenshot(out, shown, playground::imageForFile(l.image, out)); !ok)
+    return badInput("play", ok.error().message);
   std::printf("wrote %s (%dx%d, %s, frame %d, iTime = %g s)\n", s.args.screenshot.c_str(), shown.width,
               shown.height, s.args.format.c_str(), l.frame, double(l.inputs.time));
+  s.surface.window->requestClose();
   return kExitOk;
 }
 
 // One frame: events, keys, reload, render (unless paused), overlay, present. kExitOk to go on.
 int runFrame(Session& s, LoopState& l) {
-  if (s.resize && l.frame == s.resize->frame) s.window->setSize(s.resize->width, s.resize->height);
-  s.window->pollEvents();
-  if (s.ui) s.ui->newFrame();
-  handleKeys(s, l);
+  platform::Window& window = *s.surface.window;
+  if (s.resize && l.frame == s.resize->frame) window.setSize(s.resize->width, s.resize->height);
+  window.pollEvents();
+  platform::InputState& input = window.input();
+  if (s.screenshotMode()) input.keysPressed.clear(); // the headless clock's run: scripted keys only
+  for (auto [it, stop] = s.scriptedKeys.equal_range(l.frame); it != stop; ++it)
+    input.keysPressed.push_back(it->second);
+  if (s.surface.ui) s.surface.ui->newFrame();
+  const glm::ivec2 fb = window.framebufferSize();
+  if (fb.x > 0 && fb.y > 0)
+    if (auto ok = ensurePass(s, fb); !ok) return badInput("play", ok.error().message);
+  if (!s.screenshotMode()) handleKeys(s, l);
   const auto now = Clock::now();
   const double dt = std::chrono::duration<double>(now - l.last).count();
   l.last = now;
-  l.overlay.frameMs = l.overlay.frameMs == 0.0 ? dt * 1e3 : 0.9 * l.overlay.frameMs + 0.1 * dt * 1e3;
-  const glm::ivec2 fb = s.window->framebufferSize();
-  if (fb.x > 0 && fb.y > 0)
-    if (auto ok = ensurePass(s, fb, false); !ok) return badInput("play", ok.error().message);
-  if (auto ok = pollReload(s, l.overlay); !ok) return badInput("play", ok.error().message);
+  l.frameTime.add(dt);
+  pollReload(s, l.overlay);
+  if (!s.pass) { // no framebuffer yet (minimised before the first frame): nothing to render or show
+    if (s.surface.ui) s.surface.ui->render();
+    return kExitOk;
+  }
   const bool render = !l.paused || l.image.empty();
   if (render) {
+    updateKeyboard(s);
     l.inputs = frameInputs(s, l, dt);
-    l.image = s.pass->render(l.inputs, /*readback=*/true);
+    l.image = s.pass->render(l.inputs, /*readback=*/true, s.uniforms.bytes());
   }
-  ImDrawData* draw = nullptr;
-  if (s.ui) {
-    drawOverlay(l.overlay, l.inputs, l.paused, platform::presentModeName(s.mode));
-    draw = s.ui->render();
-  }
-  const bool finalFrame = !s.args.screenshot.empty() && l.frame == s.args.frames - 1;
-  auto shown = s.presenter->present(l.image, draw, finalFrame || l.screenshotKey);
+  ImDrawData* draw = drawUi(s, l);
+  const bool finalFrame = s.screenshotMode() && l.frame == s.args.frames - 1;
+  auto shown = s.surface.presenter->present(l.image, draw, finalFrame || l.screenshotKey);
   if (!shown) return badInput("play", shown.error().message);
-  if (int rc = validationResult(*s.ctx); rc != kExitOk) return rc;
-  if (l.screenshotKey && !shown->empty()) {
-    const std::string name = nextScreenshotName();
-    auto ok = writeImage(name, *shown);
-    l.overlay.status = ok ? "wrote " + name : ok.error().message;
-    std::printf("%s\n", l.overlay.status.c_str());
-    l.screenshotKey = false;
-  }
-  if (finalFrame) {
-    if (shown->empty()) return badInput("play", "the window was minimised at the screenshot frame");
-    if (int rc = writeScreenshot(s, l, *shown); rc != kExitOk) return rc;
-    s.window->requestClose();
-  }
+  if (int rc = validationResult(*s.surface.ctx); rc != kExitOk) return rc;
+  if (int rc = screenshots(s, l, *shown, finalFrame); rc != kExitOk) return rc;
   if (render) {
     ++l.frame;
     l.time += dt;
@@ -288,16 +256,15 @@ int runFrame(Session& s, LoopState& l) {
 int frameLoop(Session& s) {
   LoopState l;
   l.time = s.args.time;
-  while (!s.window->shouldClose())
+  while (!s.surface.window->shouldClose())
     if (int rc = runFrame(s, l); rc != kExitOk) return rc;
-  if (auto ok = s.presenter->waitIdle(); !ok) return badInput("play", ok.error().message);
-  return validationResult(*s.ctx);
+  if (auto ok = s.surface.presenter->waitIdle(); !ok) return badInput("play", ok.error().message);
+  return validationResult(*s.surface.ctx);
 }
 
-} // namespace
-
-int runPlayWindow(const PlayArgs& args) {
-  Session s{args};
+// The options and the clock, checked before any file is read. Error: the line to print.
+Result<void> configure(Session& s) {
+  const PlayArgs& args = s.args;
   s.clock.width = args.width;
   s.clock.height = args.height;
   s.clock.startTime = args.time;
@@ -305,55 +272,54 @@ int runPlayWindow(const PlayArgs& args) {
   s.clock.fps = args.fps;
   if (!args.mouse.empty()) {
     auto mouse = parseMouse(args.mouse);
-    if (!mouse) return badInput("play", mouse.error().message);
+    if (!mouse) return mouse.error();
     s.clock.mouse = *mouse;
   }
   if (!args.date.empty()) {
     auto date = playground::parseDate(args.date);
-    if (!date) return badInput("play", date.error().message);
+    if (!date) return date.error();
     s.clock.date = *date;
     s.fixedDate = true;
   }
-  if (auto ok = playground::check(s.clock); !ok) return badInput("play", ok.error().message);
+  RTR_TRY(playground::check(s.clock));
   if (!gfx::parse(args.format, s.format))
-    return badInput("play", "--format " + args.format + ": expected unorm, srgb or float");
-  if (!args.present.empty()) {
-    auto mode = platform::parsePresentMode(args.present);
-    if (!mode) return badInput("play", mode.error().message);
-    s.mode = *mode;
-  }
-  auto resize = resizeHook();
-  if (!resize) return badInput("play", resize.error().message);
-  s.resize = *resize;
-  if (!args.screenshot.empty())
-    if (auto ok = checkWritableImagePath(args.screenshot); !ok) return badInput("play", ok.error().message);
+    return makeError("--format " + args.format + ": expected unorm, srgb or float");
+  auto mode = playground::detectPlayMode(args.input);
+  if (!mode) return mode.error();
+  s.mode = *mode;
+  return {};
+}
 
-  const playground::ShadertoyCompile compiled = playground::compileShadertoyFile(args.input);
-  if (!compiled.ok()) return printCompileErrors(compiled);
-  s.spirv = compiled.compilation.spirv.words;
+} // namespace
 
-  auto window = platform::Window::create({"rtr play: " + args.input, args.width, args.height});
-  if (!window) return badInput("play", window.error().message);
-  s.window = std::move(*window);
-  auto ctx = vk::Context::create({args.device,
-                                  args.validate,
-                                  platform::Window::requiredInstanceExtensions(),
-                                  {VK_KHR_SWAPCHAIN_EXTENSION_NAME}});
-  if (!ctx) return badInput("play", ctx.error().message);
-  s.ctx = std::move(*ctx);
-  auto presenter = platform::Presenter::create(*s.ctx, *s.window, {s.mode, 2});
-  if (!presenter) return badInput("play", presenter.error().message);
-  s.presenter = std::move(*presenter);
-  if (!args.noUi) {
-    auto ui = platform::ImGuiLayer::create(*s.ctx, *s.window, *s.presenter);
-    if (!ui) return badInput("play", ui.error().message);
-    s.ui = std::move(*ui);
-  }
-  if (args.screenshot.empty()) { // hot reload only when a person is watching
-    auto live = playground::LiveShader::start(playground::shadertoyBuild(args.input));
+int runPlayWindow(const PlayArgs& args) {
+  Session s{args};
+  if (auto ok = configure(s); !ok) return badInput("play", ok.error().message);
+  auto options = windowOptions(args);
+  if (!options) return badInput("play", options.error().message);
+  s.resize = options->resize;
+  s.scriptedKeys = options->keys;
+
+  auto first =
+      std::make_shared<playground::ProgramBuild>(playground::buildProgram(args.input, s.mode, args.channels));
+  if (!first->ok()) return printBuildErrors(*first, args.input);
+  if (s.screenshotMode()) std::fputs(first->warnings().c_str(), stderr); // LiveShader prints them otherwise
+  s.good = first;
+  s.uniforms.update(first->compiled);
+
+  auto surface = openPlaySurface(args, *options);
+  if (!surface) return badInput("play", surface.error().message);
+  s.surface = std::move(*surface);
+  if (!s.screenshotMode()) { // hot reload only when a person is watching
+    auto live =
+        playground::LiveShader::start(playground::programBuildFunction(args.input, s.mode, args.channels));
     if (!live) return badInput("play", live.error().message);
     s.live = std::move(*live);
-    (void)s.live->poll(); // the first build: the one compiled above
+    // The worker's first build (of the same files; newer if one changed meanwhile) when it is good.
+    if (auto u = s.live->poll(); u && u->ok) {
+      s.good = u->as<playground::ProgramBuild>();
+      s.uniforms.update(s.good->compiled);
+    }
   }
   return frameLoop(s);
 }
