@@ -3,6 +3,7 @@
 // line. Runs under --validate, so any validation message fails the run (exit 1).
 #include "playground_support.h"
 #include "support/paths.h"
+#include "support/xvfb.h"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,8 @@ TEST(PlayCli, CompileErrorExitsTwoWithMappedLinesAndNoFile) {
 }
 
 TEST(PlayCli, BadOptionsAreOneLineExitTwo) {
+  // No display, whatever the developer's session has: `rtr play FILE` without -o opens a window otherwise.
+  const ScopedDisplay noDisplay(std::nullopt);
   const auto dir = scratchDir("playground", "bad-options");
   const std::string out = (dir / "x.png").string();
   const std::string src = example("gradient.glsl");

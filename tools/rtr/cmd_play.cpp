@@ -20,6 +20,7 @@
 #include "playground/multipass_compile.h"
 #include "playground/play_mode.h"
 #include "playground/program_load.h"
+#include "playground/shadertoy_mouse.h"
 #include "playground/shadertoy_source.h"
 #include "vk/context.h"
 
@@ -28,26 +29,6 @@
 #include <sstream>
 
 namespace rtr::cli {
-namespace {
-
-Result<glm::vec4> parseMouse(const std::string& text) {
-  glm::vec4 m(0.0f);
-  std::stringstream ss(text);
-  std::string part;
-  int n = 0;
-  while (std::getline(ss, part, ',')) {
-    char* end = nullptr;
-    const float v = std::strtof(part.c_str(), &end);
-    if (n >= 4 || part.empty() || *end != '\0' || !std::isfinite(v)) n = 5;
-    if (n < 4) m[n] = v;
-    ++n;
-  }
-  if (n != 4 || text.back() == ',')
-    return makeError("--mouse " + text + ": expected x,y,cx,cy (pixels, as Shadertoy's iMouse)");
-  return m;
-}
-
-} // namespace
 
 CLI::App* addPlayCommand(CLI::App& app, PlayArgs& args) {
   CLI::App* cmd = app.add_subcommand(
@@ -105,7 +86,7 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   clock.frames = args.frames;
   clock.fps = args.fps;
   if (!args.mouse.empty()) {
-    auto mouse = parseMouse(args.mouse);
+    auto mouse = playground::parseMouseOption(args.mouse);
     if (!mouse) return badInput("play", mouse.error().message);
     clock.mouse = *mouse;
   }

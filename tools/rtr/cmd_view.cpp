@@ -8,6 +8,7 @@
 #include "cmd_view.h"
 
 #include "core/image_io.h"
+#include "key_script.h"
 #include "platform/imgui_layer.h"
 #include "platform/presenter.h"
 #include "platform/viewer_input.h"
@@ -68,35 +69,6 @@ Result<ResizeAt> parseResizeAt(const std::string& text) {
       r.width <= 0 || r.height <= 0)
     return makeError("--resize-at " + text + ": expected F:WxH (frame index, new window size)");
   return r;
-}
-
-// --keys: frame -> GLFW keys pressed then.
-using KeyScript = std::multimap<int, int>;
-
-Result<KeyScript> parseKeys(const std::string& text) {
-  static const std::map<std::string, int> named = {{"space", GLFW_KEY_SPACE}, {"period", GLFW_KEY_PERIOD},
-                                                   {"comma", GLFW_KEY_COMMA}, {"home", GLFW_KEY_HOME},
-                                                   {"f12", GLFW_KEY_F12},     {"escape", GLFW_KEY_ESCAPE}};
-  KeyScript script;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const long frame = colon == std::string::npos ? -1 : std::strtol(item.c_str(), &end, 10);
-    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
-    int code = -1;
-    if (key.size() == 1 && std::isalnum(static_cast<unsigned char>(key[0])))
-      code = std::toupper(static_cast<unsigned char>(key[0])); // GLFW's letter and digit codes are ASCII
-    else if (auto it = named.find(key); it != named.end())
-      code = it->second;
-    if (frame < 0 || end != item.c_str() + colon || code < 0)
-      return makeError("--keys " + text +
-                       ": expected F:KEY,... (KEY a letter, digit, space, period, comma, "
-                       "home, f12 or escape)");
-    script.emplace(int(frame), code);
-  }
-  return script;
 }
 
 // The window's objects, declared so that they are destroyed in reverse: overlay, session, presenter,
@@ -220,7 +192,7 @@ int runView(const ViewArgs& args) {
   if (!mode) return badInput("view", mode.error().message);
   auto resize = parseResizeAt(args.resizeAt);
   if (!resize) return badInput("view", resize.error().message);
-  auto keys = parseKeys(args.keys);
+  auto keys = parseKeyScript(args.keys, "--keys " + args.keys);
   if (!keys) return badInput("view", keys.error().message);
   if (!std::isfinite(args.time)) return badInput("view", "--time must be a finite number of seconds");
   if (args.frames < 1)

@@ -1,6 +1,7 @@
 #include "play_surface.h"
 
 #include "core/image_io.h"
+#include "key_script.h"
 
 #include <GLFW/glfw3.h>
 #include <cctype>
@@ -23,27 +24,9 @@ Result<std::optional<ResizeAt>> resizeHook() {
 }
 
 Result<std::multimap<int, int>> keysHook() {
-  std::multimap<int, int> keys;
   const char* env = std::getenv("RTR_PLAY_KEYS");
-  if (!env || !*env) return keys;
-  std::stringstream ss(env);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto colon = item.find(':');
-    char* end = nullptr;
-    const long frame = colon == std::string::npos ? -1 : std::strtol(item.c_str(), &end, 10);
-    const std::string key = colon == std::string::npos ? "" : item.substr(colon + 1);
-    int code = -1;
-    if (key.size() == 1 && std::isalnum(static_cast<unsigned char>(key[0])))
-      code = std::toupper(static_cast<unsigned char>(key[0])); // GLFW's letter and digit codes are ASCII
-    else if (key == "space")
-      code = GLFW_KEY_SPACE;
-    if (frame < 0 || end != item.c_str() + colon || code < 0)
-      return makeError(std::string("RTR_PLAY_KEYS=") + env +
-                       ": expected F:KEY,... (a letter, digit or space)");
-    keys.emplace(int(frame), code);
-  }
-  return keys;
+  if (!env || !*env) return std::multimap<int, int>{};
+  return parseKeyScript(env, std::string("RTR_PLAY_KEYS=") + env);
 }
 
 bool eightBitFile(const std::filesystem::path& p) {

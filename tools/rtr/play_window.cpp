@@ -13,6 +13,7 @@
 #include "playground/multipass.h"
 #include "playground/play_mode.h"
 #include "playground/program_load.h"
+#include "playground/shadertoy_mouse.h"
 
 #include <GLFW/glfw3.h>
 #include <chrono>
@@ -25,33 +26,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-Result<glm::vec4> parseMouse(const std::string& text) {
-  glm::vec4 m(0.0f);
-  float v[4];
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%f,%f,%f,%f%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4)
-    return makeError("--mouse " + text + ": expected x,y,cx,cy (pixels, as Shadertoy's iMouse)");
-  for (int i = 0; i < 4; ++i) m[i] = v[i];
-  return m;
-}
-
-// Shadertoy's iMouse from the left button: xy follow the cursor while it is held, zw hold the click
-// position; z > 0 while held, w > 0 only on the frame of the click (both negated otherwise). Pixels from
-// the bottom-left, as fragCoord.
+// The window's left button and cursor as Shadertoy's iMouse (playground/shadertoy_mouse.h); a click
+// that ImGui takes is not the shader's.
 struct MouseInput {
-  glm::vec2 pos{0.0f}, click{0.0f};
-  bool down = false, clickedNow = false;
-
+  playground::ShadertoyMouse state;
   void update(const platform::InputState& in, int passHeight) {
     const glm::vec2 p(float(in.mouse.x), float(passHeight) - float(in.mouse.y));
-    clickedNow = in.pressed[0] && !in.uiWantsMouse;
-    if (clickedNow) click = p;
-    down = in.buttons[0] && (down || clickedNow);
-    if (down) pos = p;
+    state.update(in.buttons[0], in.pressed[0] && !in.uiWantsMouse, p);
   }
-  glm::vec4 iMouse() const {
-    return {pos.x, pos.y, down ? click.x : -click.x, clickedNow ? click.y : -click.y};
-  }
+  glm::vec4 iMouse() const { return state.iMouse(); }
 };
 
 // Shadertoy's iDate in a window is the local wall clock; --date replaces it by a fixed start.
@@ -271,7 +254,7 @@ Result<void> configure(Session& s) {
   s.clock.frames = args.frames;
   s.clock.fps = args.fps;
   if (!args.mouse.empty()) {
-    auto mouse = parseMouse(args.mouse);
+    auto mouse = playground::parseMouseOption(args.mouse);
     if (!mouse) return mouse.error();
     s.clock.mouse = *mouse;
   }
