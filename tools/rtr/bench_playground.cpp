@@ -7,13 +7,17 @@
 // pass is re-created, as the window does on a successful build). The change is a marker: the copy's
 // mainImage is renamed by a #define and wrapped by one that writes the value N/255 into the bottom-left
 // pixel, N different on every save, so the frame read back proves it came from the new pipeline.
-// Offscreen only (the window's presentation adds one present to this).
+// Offscreen by default; with --window every frame is also presented in a window (immediate or mailbox
+// when offered, so the swapchain does not pace the loop), and the time runs until the first frame with
+// the new pipeline has been handed to vkQueuePresentKHR.
 //
 // rtr bench play FILE: frame times of FILE at 800x450: render + readback (a window frame is read back
 // and uploaded by the presenter) and render alone; medians of --frames after --warmup.
 #include "bench_playground.h"
 
 #include "frame_timer.h"
+#include "platform/presenter.h"
+#include "platform/window.h"
 #include "playground/headless_clock.h"
 #include "playground/image_pass.h"
 #include "playground/live_shader.h"
@@ -83,6 +87,8 @@ struct Player {
   std::unique_ptr<playground::ImagePass> pass;
   playground::UserUniforms uniforms;
   int frame = 0;
+  platform::Window* window = nullptr; // --window: every frame is read back and presented
+  platform::Presenter* presenter = nullptr;
 
   Result<void> swap(const playground::ShadertoyCompile& c) {
     uniforms.update(c.compilation.spirv.reflection, c.source);
@@ -99,9 +105,44 @@ struct Player {
     clock.height = int(kHeight);
     clock.frames = frame + 1;
     const auto inputs = playground::inputsForFrame(clock, frame++);
-    return pass->render(inputs, uniforms.pack(), readback);
+    if (!presenter) return pass->render(inputs, uniforms.pack(), readback);
+    window->pollEvents();
+    rtr::Image image = pass->render(inputs, uniforms.pack(), true);
+    if (auto shown = presenter->present(image, nullptr, false); !shown)
+      std::fprintf(stderr, "rtr bench reload: %s\n", shown.error().message.c_str());
+    return image;
   }
 };
+
+// The window of --window: the device gets the surface extensions, the presenter the fastest mode offered.
+struct BenchWindow {
+  std::unique_ptr<platform::Window> window;
+  std::unique_ptr<vk::Context> ctx;
+  std::unique_ptr<platform::Presenter> presenter;
+};
+
+Result<BenchWindow> openBenchWindow(const BenchArgs& args) {
+  BenchWindow w;
+  auto window = platform::Window::create({"rtr bench reload", int(kWidth), int(kHeight)});
+  if (!window) return window.error();
+  w.window = std::move(*window);
+  auto ctx = vk::Context::create({args.device.device,
+                                  args.device.validate,
+                                  platform::Window::requiredInstanceExtensions(),
+                                  {VK_KHR_SWAPCHAIN_EXTENSION_NAME}});
+  if (!ctx) return ctx.error();
+  w.ctx = std::move(*ctx);
+  for (auto mode :
+       {platform::PresentMode::Immediate, platform::PresentMode::Mailbox, platform::PresentMode::Fifo}) {
+    auto presenter = platform::Presenter::create(*w.ctx, *w.window, {mode, 2});
+    if (presenter) {
+      w.presenter = std::move(*presenter);
+      return w;
+    }
+    if (mode == platform::PresentMode::Fifo) return presenter.error();
+  }
+  return makeError("no present mode"); // not reached: FIFO is always offered
+}
 
 int validationFailed(const char* what, const vk::Context& ctx) {
   const auto messages = ctx.messages();
@@ -141,15 +182,24 @@ int runBenchReload(const BenchArgs& args) {
   if (auto w = writeAtomically(watched, withMarker(*text, 5)); !w)
     return badInput("bench", w.error().message);
 
-  auto ctx = vk::Context::create({args.device.device, args.device.validate, {}, {}});
-  if (!ctx) return badInput("bench", ctx.error().message);
+  BenchWindow bw;
+  if (args.window) {
+    auto opened = openBenchWindow(args);
+    if (!opened) return badInput("bench", opened.error().message);
+    bw = std::move(*opened);
+  } else {
+    auto ctx = vk::Context::create({args.device.device, args.device.validate, {}, {}});
+    if (!ctx) return badInput("bench", ctx.error().message);
+    bw.ctx = std::move(*ctx);
+  }
+  const std::unique_ptr<vk::Context>* ctx = &bw.ctx;
   playground::LiveShaderOptions lo;
   lo.printToStderr = true;
   auto live = playground::LiveShader::start(playground::shadertoyBuild(watched), lo);
   if (!live) return badInput("bench", live.error().message);
   auto first = (*live)->poll();
   if (!first || !first->ok) return badInput("bench", args.file + ": does not compile (see above)");
-  Player player{**ctx, nullptr, {}, 0};
+  Player player{**ctx, nullptr, {}, 0, bw.window.get(), bw.presenter.get()};
   if (auto s = player.swap(*first->as<playground::ShadertoyCompile>()); !s)
     return badInput("bench", s.error().message);
   for (int i = 0; i < 3; ++i) player.render(false); // warm up the pipeline
@@ -205,6 +255,7 @@ int runBenchReload(const BenchArgs& args) {
     }
     for (int i = 0; i < 3; ++i) player.render(false);
   }
+  if (bw.presenter) (void)bw.presenter->waitIdle();
   if (int rc = validationFailed("reload", **ctx); rc != kExitOk) return rc;
   int lines = 0;
   for (char c : *text) lines += c == '\n';
@@ -214,6 +265,7 @@ int runBenchReload(const BenchArgs& args) {
                         {"width", kWidth},
                         {"height", kHeight},
                         {"reloads", args.reloads},
+                        {"presented", args.window},
                         {"debounce_ms", lo.debounce.count()},
                         {"device", std::string((*ctx)->properties().deviceName)},
                         {"save_to_pixels_ms", {{"median", total.median()}, {"min", total.min()}}},

@@ -26,6 +26,9 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
       ->capture_default_str();
   cmd->add_option("file", args.file, "The Shadertoy shader for reload / play");
   cmd->add_option("--reloads", args.reloads, "reload: saves to time")->capture_default_str();
+  cmd->add_flag("--window", args.window,
+                "reload: present every frame in a window (needs a display); the time runs to the first "
+                "presented frame with the new pipeline");
   cmd->add_option("--n", args.n, "Grid size N (N x N spheres): 8, 16 or 32")->capture_default_str();
   cmd->add_option("--variant", args.variant, "instanced (one instanced draw) | draws (one draw per sphere)")
       ->capture_default_str();

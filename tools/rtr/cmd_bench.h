@@ -7,6 +7,7 @@ struct BenchArgs {
   std::string scene = "spheres"; // or "reload" / "play" with `file` (bench_playground.h)
   std::string file;
   int reloads = 20;
+  bool window = false; // reload: present every frame in a window; "pixels" = the first presented frame
   int n = 16;
   std::string variant = "instanced";
   int samples = 1;

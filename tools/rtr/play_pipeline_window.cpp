@@ -130,13 +130,7 @@ ImDrawData* drawUi(EffectSession& s, EffectLoop& l, glm::ivec2 fb) {
 }
 
 int screenshots(EffectSession& s, EffectLoop& l, const rtr::Image& shown, bool finalFrame) {
-  if (l.screenshotKey && !shown.empty()) {
-    const std::string name = nextScreenshotName();
-    auto ok = writeImage(name, shown);
-    l.overlay.status = ok ? "wrote " + name : ok.error().message;
-    std::printf("%s\n", l.overlay.status.c_str());
-    l.screenshotKey = false;
-  }
+  if (std::string status = keyScreenshot(l.screenshotKey, shown); !status.empty()) l.overlay.status = status;
   if (!finalFrame) return kExitOk;
   if (shown.empty()) return badInput("play", "the window was minimised at the screenshot frame");
   // A float frame goes to the file as headless writes it (core/image_io's rules), not as the 8-bit

@@ -94,6 +94,16 @@ int validationResult(const vk::Context& ctx) {
   return kExitFailure;
 }
 
+std::string keyScreenshot(bool& requested, const rtr::Image& shown) {
+  if (!requested || shown.empty()) return "";
+  requested = false;
+  const std::string name = nextScreenshotName();
+  auto ok = writeImage(name, shown);
+  std::string status = ok ? "wrote " + name : ok.error().message;
+  std::printf("%s\n", status.c_str());
+  return status;
+}
+
 std::string nextScreenshotName() {
   for (int i = 0; i < 10000; ++i) {
     char name[32];

@@ -58,6 +58,9 @@ int validationResult(const vk::Context& ctx);
 
 // F12: the first free rtr-play-NNNN.png in the working directory.
 std::string nextScreenshotName();
+// F12: when `requested`, writes `shown` to nextScreenshotName(), prints and returns the status line
+// ("wrote NAME" or the error) and clears `requested`; else returns "" and does nothing.
+std::string keyScreenshot(bool& requested, const rtr::Image& shown);
 
 // --screenshot OUT: the presented capture for 8-bit files (what the window showed, so it equals the
 // headless bytes), `frameForFloat` (the frame itself, unclamped) for float files. One line on failure.

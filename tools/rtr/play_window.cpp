@@ -176,13 +176,7 @@ ImDrawData* drawUi(Session& s, LoopState& l) {
 
 // F12 and --screenshot after the frame was presented. kExitOk to go on.
 int screenshots(Session& s, LoopState& l, const rtr::Image& shown, bool finalFrame) {
-  if (l.screenshotKey && !shown.empty()) {
-    const std::string name = nextScreenshotName();
-    auto ok = writeImage(name, shown);
-    l.overlay.status = ok ? "wrote " + name : ok.error().message;
-    std::printf("%s\n", l.overlay.status.c_str());
-    l.screenshotKey = false;
-  }
+  if (std::string status = keyScreenshot(l.screenshotKey, shown); !status.empty()) l.overlay.status = status;
   if (!finalFrame) return kExitOk;
   if (shown.empty()) return badInput("play", "the window was minimised at the screenshot frame");
   const std::filesystem::path out = s.args.screenshot;
