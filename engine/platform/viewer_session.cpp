@@ -26,8 +26,13 @@ const char* backendViewName(BackendView view) {
 Result<std::unique_ptr<ViewerSession>> ViewerSession::create(const ViewerOptions& options, vk::Context& ctx) {
   auto scene = scene::loadScene(options.scene);
   if (!scene) return scene.error();
+  return create(std::move(*scene), options, ctx);
+}
+
+Result<std::unique_ptr<ViewerSession>> ViewerSession::create(scene::Scene scene, const ViewerOptions& options,
+                                                             vk::Context& ctx) {
   std::unique_ptr<ViewerSession> s(new ViewerSession());
-  s->scene_ = std::move(*scene);
+  s->scene_ = std::move(scene);
   s->frame_ = options.frame;
   s->cameraIndex_ = options.frame.camera;
   // The same check (and message) as rtr render's, before any window content depends on it.

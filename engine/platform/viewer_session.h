@@ -46,6 +46,10 @@ public:
   // Loads the scene (scene::loadScene) and creates the Vulkan renderer on `ctx`, which must outlive the
   // session. Bad scene or camera index: the loader's / setupCamera's one-line Error.
   static Result<std::unique_ptr<ViewerSession>> create(const ViewerOptions& options, vk::Context& ctx);
+  // The same with the scene already loaded (rtr view loads it before opening the window, so a bad file
+  // is reported as such also without a display); options.scene only names it.
+  static Result<std::unique_ptr<ViewerSession>> create(scene::Scene scene, const ViewerOptions& options,
+                                                       vk::Context& ctx);
 
   // Poses the scene at the clock's time and renders the current backend view at width x height. The
   // result is 8-bit, as `rtr render` would store it in a PNG (a float target is sRGB-encoded).

@@ -172,6 +172,11 @@ TEST_F(ViewWindow, NoDisplayIsOneLineAndExitTwo) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err, "rtr view: no display: use rtr render, or run under xvfb-run\n");
   EXPECT_FALSE(fs::exists(out));
+  // A bad file is reported as the file's problem, display or not (the scene loads before the window).
+  const CliRun bad = runCli({"view", (dir_ / "missing.json").string()});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_EQ(bad.errLines(), 1) << bad.err;
+  EXPECT_NE(bad.err.find("missing.json"), std::string::npos) << bad.err;
 }
 
 TEST_F(ViewWindow, BadInputIsOneLineExitTwoAndNoFile) {

@@ -15,6 +15,7 @@
 #include "platform/viewer_panels.h"
 #include "platform/viewer_session.h"
 #include "platform/window.h"
+#include "scene/load.h"
 #include "vk/context.h"
 
 #include <GLFW/glfw3.h>
@@ -82,6 +83,9 @@ struct ViewRig {
 };
 
 Result<ViewRig> openRig(const ViewArgs& args, const render::FrameOptions& frame, platform::PresentMode mode) {
+  // The scene first: a bad file is that file's error, with or without a display.
+  auto scene = scene::loadScene(args.input);
+  if (!scene) return scene.error();
   ViewRig rig;
   auto window = platform::Window::create({"rtr view: " + args.input, frame.width, frame.height});
   if (!window) return window.error();
@@ -101,7 +105,7 @@ Result<ViewRig> openRig(const ViewArgs& args, const render::FrameOptions& frame,
   vo.frame = frame;
   vo.time = args.time;
   vo.play = args.screenshot.empty();
-  auto session = platform::ViewerSession::create(vo, *rig.ctx);
+  auto session = platform::ViewerSession::create(std::move(*scene), vo, *rig.ctx);
   if (!session) return session.error();
   rig.session = std::move(*session);
   for (const auto& w : rig.session->scene().warnings)
