@@ -55,6 +55,15 @@ void ensureReadback(const vk::Context& ctx, VkExtent2D extent, vk::UniqueBuffer&
                               "screenshot readback");
 }
 
+// The whole swapchain image (in TRANSFER_SRC_OPTIMAL) into `readback`, visible to the host after the wait.
+static void copyToReadback(VkCommandBuffer cmd, const PresentTarget& t, const vk::UniqueBuffer& readback) {
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {t.extent.width, t.extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback->buffer, 1, &copy);
+  vk::hostReadBarrier(cmd);
+}
+
 void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image& frame,
                    const vk::UniqueBuffer& staging, const vk::UniqueBuffer* readback, ImDrawData* overlay,
                    bool readbackAfterOverlay) {
@@ -85,11 +94,7 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
   if (before) {
     vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {t.extent.width, t.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, (*before)->buffer, 1, &copy);
-    vk::hostReadBarrier(cmd);
+    copyToReadback(cmd, t, *before);
     // Write-after-read on the image: the overlay must not draw before the copy has read it.
     vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT,
@@ -109,11 +114,7 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
   if (after) { // what the window shows, overlay included (README pictures): out of PRESENT_SRC and back
     vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                      kColorOut, kColorRW, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy copy{};
-    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    copy.imageExtent = {t.extent.width, t.extent.height, 1};
-    vkCmdCopyImageToBuffer(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, (*after)->buffer, 1, &copy);
-    vk::hostReadBarrier(cmd);
+    copyToReadback(cmd, t, *after);
     vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                      kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
   }
