@@ -66,12 +66,16 @@ static void copyToReadback(VkCommandBuffer cmd, const PresentTarget& t, const vk
 
 void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image& frame,
                    const vk::UniqueBuffer& staging, const vk::UniqueBuffer* readback, ImDrawData* overlay,
-                   bool readbackAfterOverlay) {
+                   bool readbackAfterOverlay, VkQueryPool timestamps) {
   const vk::UniqueBuffer* before = readbackAfterOverlay ? nullptr : readback;
   const vk::UniqueBuffer* after = readbackAfterOverlay ? readback : nullptr;
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  if (timestamps) {
+    vkCmdResetQueryPool(cmd, timestamps, 0, 2);
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps, 0);
+  }
   // srcStage = the acquire semaphore's wait stage, so the layout transition follows the acquire.
   vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kTransfer,
                    0, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT);
@@ -118,6 +122,7 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
     vk::imageBarrier(cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                      kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
   }
+  if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps, 1);
   RTR_VK_CHECK(vkEndCommandBuffer(cmd));
 }
 

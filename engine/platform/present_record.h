@@ -28,9 +28,10 @@ void ensureReadback(const vk::Context& ctx, VkExtent2D extent, vk::UniqueBuffer&
 // image, the frame copied 1:1 at the top-left (clipped), the readback copy when `readback`, then the
 // overlay pass (ImGui draw data when `overlay`), which leaves the image in PRESENT_SRC_KHR. With
 // `readbackAfterOverlay` the readback copy is taken after the overlay instead (what the window shows).
+// With `timestamps` (a pool of two), the whole recording is bracketed by timestamps 0 and 1.
 void recordPresent(VkCommandBuffer cmd, const PresentTarget& target, const rtr::Image& frame,
                    const vk::UniqueBuffer& staging, const vk::UniqueBuffer* readback, ImDrawData* overlay,
-                   bool readbackAfterOverlay);
+                   bool readbackAfterOverlay, VkQueryPool timestamps);
 // The readback buffer (after the submission completed) as RGBA8.
 rtr::Image readCapture(const vk::UniqueBuffer& readback, VkExtent2D extent, VkFormat format, bool srgb);
 

@@ -87,8 +87,10 @@ struct Presenter::Impl {
     VkFence fence = VK_NULL_HANDLE;        // signalled when the frame's submission is done
     VkSemaphore acquired = VK_NULL_HANDLE; // the swapchain image is ours
     VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vk::UniqueBuffer staging;  // the frame's bytes in the swapchain's channel order
-    vk::UniqueBuffer readback; // the swapchain image before the overlay (capture only)
+    vk::UniqueBuffer staging;       // the frame's bytes in the swapchain's channel order
+    vk::UniqueBuffer readback;      // the swapchain image before the overlay (capture only)
+    vk::UniqueQueryPool timestamps; // around the upload + overlay pass (absent without timestamps)
+    bool stamped = false;           // the last submission wrote them
   };
 
   Impl(const vk::Context& c, Window& w, const PresenterInfo& i) : ctx(c), window(w), info(i) {}
@@ -107,6 +109,7 @@ struct Presenter::Impl {
   // before the end (a present may still wait on one when the swapchain is recreated), only added to.
   std::vector<VkSemaphore> renderFinished;
   bool outOfDate = false;
+  uint32_t timestampBits = 0;
   glm::ivec2 builtFor{0}; // the window framebuffer size the swapchain was made for
 
   Result<void> recreate();
@@ -223,6 +226,7 @@ Result<std::unique_ptr<Presenter>> Presenter::create(const vk::Context& ctx, Win
     ctx.name(VK_OBJECT_TYPE_FENCE, f.fence, "present fence " + n);
     ctx.name(VK_OBJECT_TYPE_SEMAPHORE, f.acquired, "image acquired " + n);
     ctx.name(VK_OBJECT_TYPE_COMMAND_BUFFER, f.cmd, "present commands " + n);
+    f.timestamps = vk::makeTimestampPool(ctx, 2, "present timestamps " + n, impl->timestampBits);
   }
   return std::unique_ptr<Presenter>(new Presenter(std::move(impl)));
 }
@@ -261,6 +265,15 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
 
   Impl::Frame& f = m.frames[m.frameIndex];
   RTR_VK_CHECK(vkWaitForFences(m.ctx.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
+  if (f.stamped) { // this frame slot's previous submission is done: its pass time is known
+    uint64_t ticks[2] = {};
+    if (vkGetQueryPoolResults(m.ctx.device(), f.timestamps.get(), 0, 2, sizeof ticks, ticks, sizeof ticks[0],
+                              VK_QUERY_RESULT_64_BIT) == VK_SUCCESS) {
+      const uint64_t mask = m.timestampBits >= 64 ? ~0ull : (1ull << m.timestampBits) - 1;
+      lastPassMs_ =
+          double((ticks[1] - ticks[0]) & mask) * double(m.ctx.properties().limits.timestampPeriod) * 1e-6;
+    }
+  }
   uint32_t imageIndex = 0;
   VkResult acquired = VK_ERROR_OUT_OF_DATE_KHR;
   for (int attempt = 0; attempt < 3 && acquired == VK_ERROR_OUT_OF_DATE_KHR; ++attempt) {
@@ -283,7 +296,9 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
   fillStaging(m.ctx, frame, target.format, f.staging);
   if (capture) ensureReadback(m.ctx, extent, f.readback);
   RTR_VK_CHECK(vkResetCommandBuffer(f.cmd, 0));
-  recordPresent(f.cmd, target, frame, f.staging, capture ? &f.readback : nullptr, overlay, captureOverlay_);
+  recordPresent(f.cmd, target, frame, f.staging, capture ? &f.readback : nullptr, overlay, captureOverlay_,
+                f.timestamps ? f.timestamps.get() : VK_NULL_HANDLE);
+  f.stamped = bool(f.timestamps);
 
   VkSemaphoreSubmitInfo wait = {VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
   wait.semaphore = f.acquired;

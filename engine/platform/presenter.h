@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vulkan/vulkan.h>
 
@@ -64,6 +65,9 @@ public:
   // Captures include the overlay (what the window shows) instead: for documentation pictures
   // (--screenshot-ui); tests compare frames without it.
   void setCaptureOverlay(bool on) { captureOverlay_ = on; }
+  // GPU time of the presenter's own pass (frame upload into the swapchain image + overlay) for the most
+  // recent frame known to be done (frames in flight earlier), from timestamp queries; none before that.
+  std::optional<double> lastPassMilliseconds() const { return lastPassMs_; }
 
   // Swapchain recreations so far (tests check that a resize really recreated it).
   int recreations() const { return recreations_; }
@@ -74,6 +78,7 @@ private:
   std::unique_ptr<Impl> impl_;
   int recreations_ = 0;
   bool captureOverlay_ = false;
+  std::optional<double> lastPassMs_;
 };
 
 } // namespace rtr::platform

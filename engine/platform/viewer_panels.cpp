@@ -30,10 +30,13 @@ void drawStatsPanel(const ViewerSession& session, const FrameHistory& history) {
                 mean > 0.0f ? 1000.0 / double(mean) : 0.0);
   ImGui::PlotLines("frame", history.data(), history.count(), history.offset(), overlay, 0.0f,
                    std::max(2.0f * mean, 1.0f), ImVec2(0, 60));
+  // GPU time per pass, from timestamp queries: the scene's render pass and the presenter's pass (the
+  // frame's upload into the swapchain image and this overlay).
   if (auto gpu = session.gpuMilliseconds())
-    ImGui::Text("GPU (render pass, timestamps): %.3f ms", *gpu);
+    ImGui::Text("GPU render pass: %.3f ms", *gpu);
   else
-    ImGui::TextDisabled("GPU time: no timestamps");
+    ImGui::TextDisabled("GPU render pass: no timestamps");
+  if (auto present = session.presentMilliseconds()) ImGui::Text("GPU present pass: %.3f ms", *present);
   ImGui::Text("backend view (B): %s", backendViewName(session.backendView()));
   if (session.backendView() != BackendView::Vulkan && session.cpuMilliseconds() > 0.0)
     ImGui::Text("CPU reference: %.0f ms per frame", session.cpuMilliseconds());

@@ -69,8 +69,11 @@ public:
   render::FrameOptions& frameOptions() { return frame_; } // overrides and samples are edited in place
   BackendView backendView() const { return view_; }
   void setBackendView(BackendView view) { view_ = view; }
-  std::optional<int> cameraIndex() const { return cameraIndex_; }      // the file camera in use, if any
-  std::optional<double> gpuMilliseconds() const { return gpuMs_; }     // last Vulkan frame
+  std::optional<int> cameraIndex() const { return cameraIndex_; }  // the file camera in use, if any
+  std::optional<double> gpuMilliseconds() const { return gpuMs_; } // last Vulkan frame
+  // The presenter's pass (upload + overlay), told by the window loop for the overlay's GPU lines.
+  void setPresentMilliseconds(std::optional<double> ms) { presentMs_ = ms; }
+  std::optional<double> presentMilliseconds() const { return presentMs_; }
   const std::optional<DiffStats>& difference() const { return diff_; } // last difference view
   double cpuMilliseconds() const { return cpuMs_; } // the CPU reference's last render (0: none yet)
   const render::DeviceInfo& device() const { return vulkan_->device(); }
@@ -78,6 +81,7 @@ public:
   const std::string& status() const { return status_; } // last notice for the overlay ("" = none)
 
 private:
+  std::optional<double> presentMs_;
   ViewerSession() = default;
   Result<Image> renderVulkan(int width, int height);
   Result<Image> renderCpu(int width, int height);

@@ -84,6 +84,23 @@ TEST_F(PresenterTest, CaptureOfAnEqualFrameIsTheFrameExactly) {
   EXPECT_TRUE(r.ctx->messages().empty()) << r.ctx->messages().front();
 }
 
+TEST_F(PresenterTest, ItsOwnPassIsTimedOnceAFrameSlotComesRound) {
+  Rig r = makeRig(160, 90);
+  ASSERT_TRUE(r.presenter);
+  EXPECT_FALSE(r.presenter->lastPassMilliseconds()) << "nothing is known before a submission completed";
+  const Image frame = pattern(160, 90);
+  for (int i = 0; i < r.presenter->framesInFlight() + 1; ++i) {
+    r.window->pollEvents();
+    ASSERT_TRUE(r.presenter->present(frame, nullptr, false).ok());
+  }
+  const auto ms = r.presenter->lastPassMilliseconds();
+  ASSERT_TRUE(ms) << "lavapipe's queue has timestamps";
+  EXPECT_GT(*ms, 0.0);
+  EXPECT_LT(*ms, 10000.0);
+  ASSERT_TRUE(r.presenter->waitIdle().ok());
+  EXPECT_TRUE(r.ctx->messages().empty()) << r.ctx->messages().front();
+}
+
 TEST_F(PresenterTest, SmallerFrameIsLetterboxedBlackAndLargerIsClipped) {
   Rig r = makeRig(120, 80);
   ASSERT_TRUE(r.presenter);

@@ -158,6 +158,7 @@ int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const Ke
       if (rig.imgui) rig.imgui->render(); // close the ImGui frame opened above
       continue;
     }
+    rig.session->setPresentMilliseconds(rig.presenter->lastPassMilliseconds());
     auto image = rig.session->renderFrame(fb.x, fb.y);
     if (!image) return badInput("view", image.error().message);
     ImDrawData* overlay = nullptr;
