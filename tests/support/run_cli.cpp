@@ -32,11 +32,12 @@ std::filesystem::path cliPath() {
   return buildDir() / "rtr";
 }
 
-CliRun runCli(const std::vector<std::string>& args) {
+CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds) {
   static int counter = 0;
   const auto dir = testOutputDir();
   const auto base = dir / ("cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string cmd = quote(cliPath().string());
+  std::string cmd = timeoutSeconds > 0 ? "timeout -k 5 " + std::to_string(timeoutSeconds) + " " : "";
+  cmd += quote(cliPath().string());
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " </dev/null >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err");
   const int status = std::system(cmd.c_str());

@@ -14,7 +14,9 @@ struct CliRun {
 };
 
 std::filesystem::path cliPath(); // $RTR_CLI, else buildDir()/rtr
-CliRun runCli(const std::vector<std::string>& args);
+// With `timeoutSeconds` > 0 the child is killed after that long (exit code 124, coreutils' timeout):
+// for runs that end on an event (a window waiting for a reload) rather than by themselves.
+CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds = 0);
 
 // A fresh empty folder testOutputDir()/suite/name for one test's files.
 std::filesystem::path scratchDir(const std::string& suite, const std::string& name);

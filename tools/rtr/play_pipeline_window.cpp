@@ -36,6 +36,7 @@ struct EffectSession {
   std::unique_ptr<playground::EffectPlayer> player;
   std::unique_ptr<playground::FileWatcher> watcher; // interactive only
   std::optional<ResizeAt> resize;
+  std::filesystem::path afterReload; // RTR_PLAY_AFTER_RELOAD
   platform::CameraController camera;
   bool screenshotMode() const { return !args.screenshot.empty(); }
 };
@@ -45,6 +46,7 @@ struct EffectLoop {
   FrameTime frameTime;
   rtr::Image image;
   bool paused = false, screenshotKey = false;
+  bool reloaded = false; // a hot reload succeeded (RTR_PLAY_AFTER_RELOAD)
   int frame = 0;
   double time = 0.0;
   Clock::time_point last = Clock::now();
@@ -100,6 +102,7 @@ void pollReload(EffectSession& s, EffectLoop& l) {
   if (!s.watcher || !s.watcher->poll()) return;
   const playground::EffectPlayer::Load load = s.player->reload();
   if (load.ok) {
+    l.reloaded = true;
     l.overlay.errors.clear();
     l.overlay.status = "reloaded " + s.args.input;
   } else {
@@ -176,10 +179,13 @@ int runFrame(EffectSession& s, EffectLoop& l) {
   l.image = std::move(*image);
   ImDrawData* draw = drawUi(s, l, fb);
   const bool finalFrame = s.screenshotMode() && l.frame == s.args.frames - 1;
-  auto shown = s.surface.presenter->present(l.image, draw, finalFrame || l.screenshotKey);
+  const bool afterReload = !s.afterReload.empty() && l.reloaded;
+  auto shown = s.surface.presenter->present(l.image, draw, finalFrame || l.screenshotKey || afterReload);
   if (!shown) return badInput("play", shown.error().message);
   if (int rc = validationResult(*s.surface.ctx); rc != kExitOk) return rc;
   if (int rc = screenshots(s, l, *shown, finalFrame); rc != kExitOk) return rc;
+  if (afterReload)
+    if (int rc = finishAfterReload(s.afterReload, *shown, *s.surface.window); rc != kExitOk) return rc;
   ++l.frame;
   if (!s.screenshotMode() && !l.paused) l.time += dt;
   return kExitOk;
@@ -193,6 +199,7 @@ int runPlayPipelineWindow(const PlayArgs& args, EffectSetup& setup) {
   if (int rc = loadEffect(args, setup); rc != kExitOk) return rc;
   EffectSession s{args, setup};
   s.resize = options->resize;
+  s.afterReload = options->afterReload;
   auto surface = openPlaySurface(args, *options);
   if (!surface) return badInput("play", surface.error().message);
   s.surface = std::move(*surface);

@@ -50,6 +50,12 @@ Result<WindowOptions> windowOptions(const PlayArgs& args) {
   auto keys = keysHook();
   if (!keys) return keys.error();
   o.keys = std::move(*keys);
+  if (const char* after = std::getenv("RTR_PLAY_AFTER_RELOAD"); after && *after) {
+    if (!args.screenshot.empty())
+      return makeError("RTR_PLAY_AFTER_RELOAD is for interactive runs, not --screenshot");
+    RTR_TRY(checkWritableImagePath(after));
+    o.afterReload = after;
+  }
   if (!args.screenshot.empty()) RTR_TRY(checkWritableImagePath(args.screenshot));
   return o;
 }
@@ -92,6 +98,14 @@ int validationResult(const vk::Context& ctx) {
   for (const auto& m : messages) std::fprintf(stderr, "rtr play: %s\n", m.c_str());
   std::fprintf(stderr, "rtr play: failed: %zu validation message(s)\n", messages.size());
   return kExitFailure;
+}
+
+int finishAfterReload(const std::filesystem::path& path, const rtr::Image& shown, platform::Window& window) {
+  if (shown.empty()) return kExitOk; // minimised: the next shown frame
+  if (auto ok = writeImage(path, shown); !ok) return badInput("play", ok.error().message);
+  std::printf("wrote %s (after a reload)\n", path.string().c_str());
+  window.requestClose();
+  return kExitOk;
 }
 
 std::string keyScreenshot(bool& requested, const rtr::Image& shown) {

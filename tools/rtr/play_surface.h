@@ -28,7 +28,14 @@ struct WindowOptions {
   // Test hook RTR_PLAY_KEYS=F:KEY,...: GLFW keys added to frame F's keysPressed (KEY a letter, a digit or
   // "space"), as if typed then; they reach the keyboard texture also with --screenshot.
   std::multimap<int, int> keys;
+  // Test hook RTR_PLAY_AFTER_RELOAD=OUT.png (interactive runs): once a hot reload has succeeded, the next
+  // presented frame is written to OUT.png and the window closes, so a test can drive the real reload path.
+  std::filesystem::path afterReload;
 };
+
+// The after-reload hook's end: writes `shown` to `path`, prints "wrote ...", closes `window`. One line on
+// failure (exit 2).
+int finishAfterReload(const std::filesystem::path& path, const rtr::Image& shown, platform::Window& window);
 
 // --present, the resize hook and a writable --screenshot path; Error: the one line to print.
 Result<WindowOptions> windowOptions(const PlayArgs& args);

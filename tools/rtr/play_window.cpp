@@ -60,6 +60,7 @@ struct Session {
   gfx::ColorFormat format = gfx::ColorFormat::RGBA8_UNORM;
   std::optional<ResizeAt> resize;
   std::multimap<int, int> scriptedKeys; // RTR_PLAY_KEYS
+  std::filesystem::path afterReload;    // RTR_PLAY_AFTER_RELOAD
   playground::HeadlessClock clock;      // screenshot mode's inputs (and --mouse/--date); size = the pass's
   bool fixedDate = false;
   bool screenshotMode() const { return !args.screenshot.empty(); }
@@ -84,12 +85,13 @@ Result<void> ensurePass(Session& s, glm::ivec2 size) {
 
 // A new build from the worker: swap the program when it compiled and its pass could be made, keep the
 // last good one otherwise (its messages go to the overlay; LiveShader printed them on stderr).
-void pollReload(Session& s, OverlayText& overlay) {
-  if (!s.live) return;
+// Returns true when the new program is on screen from this frame on.
+bool pollReload(Session& s, OverlayText& overlay) {
+  if (!s.live) return false;
   auto u = s.live->poll();
-  if (!u) return;
+  if (!u) return false;
   overlay.errors = u->ok ? std::string() : u->messages;
-  if (!u->ok) return;
+  if (!u->ok) return false;
   auto previous = s.good;
   s.good = u->as<playground::ProgramBuild>();
   auto pass = createPass(s, {s.clock.width, s.clock.height});
@@ -97,10 +99,11 @@ void pollReload(Session& s, OverlayText& overlay) {
     s.good = previous;
     overlay.errors = pass.error().message;
     std::fprintf(stderr, "rtr play: %s\n", pass.error().message.c_str());
-    return;
+    return false;
   }
   s.pass = std::move(*pass);
   s.uniforms.update(s.good->compiled);
+  return true;
 }
 
 // The frame loop's state between frames.
@@ -111,6 +114,7 @@ struct LoopState {
   playground::ShadertoyInputs inputs;
   rtr::Image image; // the last rendered frame (shown again while paused)
   bool paused = false, screenshotKey = false;
+  bool reloaded = false; // a hot reload succeeded (RTR_PLAY_AFTER_RELOAD)
   int frame = 0;
   double time = 0.0;
   Clock::time_point last = Clock::now();
@@ -206,7 +210,7 @@ int runFrame(Session& s, LoopState& l) {
   const double dt = std::chrono::duration<double>(now - l.last).count();
   l.last = now;
   l.frameTime.add(dt);
-  pollReload(s, l.overlay);
+  l.reloaded = pollReload(s, l.overlay) || l.reloaded;
   if (!s.pass) { // no framebuffer yet (minimised before the first frame): nothing to render or show
     if (s.surface.ui) s.surface.ui->render();
     return kExitOk;
@@ -219,10 +223,13 @@ int runFrame(Session& s, LoopState& l) {
   }
   ImDrawData* draw = drawUi(s, l);
   const bool finalFrame = s.screenshotMode() && l.frame == s.args.frames - 1;
-  auto shown = s.surface.presenter->present(l.image, draw, finalFrame || l.screenshotKey);
+  const bool afterReload = !s.afterReload.empty() && l.reloaded;
+  auto shown = s.surface.presenter->present(l.image, draw, finalFrame || l.screenshotKey || afterReload);
   if (!shown) return badInput("play", shown.error().message);
   if (int rc = validationResult(*s.surface.ctx); rc != kExitOk) return rc;
   if (int rc = screenshots(s, l, *shown, finalFrame); rc != kExitOk) return rc;
+  if (afterReload)
+    if (int rc = finishAfterReload(s.afterReload, *shown, *s.surface.window); rc != kExitOk) return rc;
   if (render) {
     ++l.frame;
     l.time += dt;
@@ -276,6 +283,7 @@ int runPlayWindow(const PlayArgs& args) {
   if (!options) return badInput("play", options.error().message);
   s.resize = options->resize;
   s.scriptedKeys = options->keys;
+  s.afterReload = options->afterReload;
 
   auto first =
       std::make_shared<playground::ProgramBuild>(playground::buildProgram(args.input, s.mode, args.channels));
