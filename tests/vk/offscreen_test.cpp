@@ -2,7 +2,7 @@
 // problem, and a cleared target reads back exactly the clear colour as the target format stores it
 // (sRGB-encoded for RGBA8_SRGB, also through a 4x multisample resolve). Zero validation messages (fixture).
 #include "vk/offscreen.h"
-#include "vk_fixture.h"
+#include "support/vk_fixture.h"
 
 #include <cmath>
 #include <gtest/gtest.h>

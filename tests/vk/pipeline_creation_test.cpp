@@ -8,7 +8,7 @@
 #include "vk/check.h"
 #include "vk/engine_layout.h"
 #include "vk/pipeline.h"
-#include "vk_fixture.h"
+#include "support/vk_fixture.h"
 
 #include <algorithm>
 #include <fstream>

@@ -4,7 +4,7 @@
 // one-line error. Zero validation messages (fixture), which is what proves the clamps sufficient.
 #include "vk/sampler_cache.h"
 #include "vk/sampler_tables.h"
-#include "vk_fixture.h"
+#include "support/vk_fixture.h"
 
 #include <gtest/gtest.h>
 #include <set>

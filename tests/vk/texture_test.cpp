@@ -13,7 +13,7 @@
 // - an sRGB black/white checker minifies to the encoding of linear 0.5 (188), not 128;
 // - bad input (too large, wrong level sizes or byte counts, bad cube) is one line, nothing created.
 #include "vk/texture.h"
-#include "vk_fixture.h"
+#include "support/vk_fixture.h"
 
 #include <algorithm>
 #include <cmath>

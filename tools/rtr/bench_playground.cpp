@@ -23,6 +23,7 @@
 #include "playground/live_shader.h"
 #include "playground/shadertoy_source.h"
 #include "playground/user_uniforms.h"
+#include "scene/json_reader.h"
 #include "vk/context.h"
 
 #include <chrono>
@@ -41,17 +42,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr uint32_t kWidth = 800, kHeight = 450;
 constexpr auto kReloadTimeout = std::chrono::seconds(20);
-
-Result<std::string> readText(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    return makeError(path.string() + ": is a directory, not a Shadertoy shader");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return makeError(path.string() + ": cannot read the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The user's text with the marker wrapper (see the top of the file).
 std::string withMarker(const std::string& text, int n) {
@@ -173,7 +163,7 @@ int runBenchReload(const BenchArgs& args) {
   if (args.file.empty())
     return badInput("bench", "reload: give the Shadertoy shader to reload (rtr bench reload FILE)");
   if (args.reloads < 1) return badInput("bench", "--reloads must be >= 1");
-  auto text = readText(args.file);
+  auto text = scene::json::readTextFile(args.file);
   if (!text) return badInput("bench", text.error().message);
   auto tmp = makeTempDir();
   if (!tmp) return badInput("bench", tmp.error().message);

@@ -118,15 +118,6 @@ Result<ViewRig> openRig(const ViewArgs& args, const render::FrameOptions& frame,
   return rig;
 }
 
-// F12: the first free rtr-view-NNNN.png in the working directory.
-std::string nextScreenshotName() {
-  for (int i = 0;; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "rtr-view-%04d.png", i);
-    if (!std::filesystem::exists(name)) return name;
-  }
-}
-
 // The window loop. Returns an exit code.
 int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const KeyScript& keys) {
   using clock = std::chrono::steady_clock;
@@ -175,7 +166,7 @@ int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const Ke
     }
     if (capture && !shot->empty()) {
       std::vector<std::string> paths;
-      if (req.screenshot) paths.push_back(nextScreenshotName());
+      if (req.screenshot) paths.push_back(nextFreeImageName("rtr-view"));
       if (last) paths.push_back(args.screenshot);
       for (const auto& path : paths) {
         if (auto written = writeImage(path, *shot); !written)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 namespace rtr::cli {
@@ -104,6 +105,16 @@ void printDevice(const render::Renderer& renderer) {
   const auto& d = renderer.device();
   std::printf("device: %s (driver %s, %s, Vulkan %s)\n", d.deviceName.c_str(), d.driverName.c_str(),
               d.driverInfo.c_str(), d.apiVersion.c_str());
+}
+
+std::string nextFreeImageName(const std::string& prefix) {
+  for (int i = 0; i < 10000; ++i) {
+    char number[8];
+    std::snprintf(number, sizeof number, "%04d", i);
+    const std::string name = prefix + "-" + number + ".png";
+    if (!std::filesystem::exists(name)) return name;
+  }
+  return prefix + "-9999.png"; // ten thousand screenshots: overwrite the last
 }
 
 } // namespace rtr::cli

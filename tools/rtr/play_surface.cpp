@@ -111,20 +111,11 @@ int finishAfterReload(const std::filesystem::path& path, const rtr::Image& shown
 std::string keyScreenshot(bool& requested, const rtr::Image& shown) {
   if (!requested || shown.empty()) return "";
   requested = false;
-  const std::string name = nextScreenshotName();
+  const std::string name = nextFreeImageName("rtr-play");
   auto ok = writeImage(name, shown);
   std::string status = ok ? "wrote " + name : ok.error().message;
   std::printf("%s\n", status.c_str());
   return status;
-}
-
-std::string nextScreenshotName() {
-  for (int i = 0; i < 10000; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "rtr-play-%04d.png", i);
-    if (!std::filesystem::exists(name)) return name;
-  }
-  return "rtr-play-9999.png";
 }
 
 Result<void> writeScreenshot(const std::filesystem::path& out, const rtr::Image& shown,

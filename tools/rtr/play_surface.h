@@ -63,9 +63,8 @@ int printBuildErrors(const playground::ProgramBuild& build, const std::string& i
 // Prints the validation messages ("rtr play: ..." and a count line); kExitFailure when there are any.
 int validationResult(const vk::Context& ctx);
 
-// F12: the first free rtr-play-NNNN.png in the working directory.
-std::string nextScreenshotName();
-// F12: when `requested`, writes `shown` to nextScreenshotName(), prints and returns the status line
+// F12: when `requested`, writes `shown` to the next free rtr-play-NNNN.png (common.h), prints and returns the
+// status line
 // ("wrote NAME" or the error) and clears `requested`; else returns "" and does nothing.
 std::string keyScreenshot(bool& requested, const rtr::Image& shown);
 

@@ -1,4 +1,4 @@
-#include "vk_fixture.h"
+#include "support/vk_fixture.h"
 
 #include <cstdlib>
 #include <sys/stat.h>
