@@ -17,11 +17,19 @@ bool facing(const BinnedLine& l) {
   return l.frontFacing;
 }
 
-// Weights from the quad (triangle barycentrics, or (1 - t, t, 0) along a line), perspective-corrected with
-// the vertices' 1/w.
+const AttributePlanes* planesOf(const BinnedTriangle& t) {
+  return t.planes.valid ? &t.planes : nullptr;
+}
+const AttributePlanes* planesOf(const BinnedLine&) {
+  return nullptr;
+}
+
+// Triangles: llvmpipe's plane equations (interpolation.h). Otherwise weights from the quad (triangle
+// barycentrics, or (1 - t, t, 0) along a line), perspective-corrected with the vertices' 1/w.
 template <class Prim>
 void interpolate(const FragmentContext& ctx, const Prim& t, const RasterQuad& q, FragmentQuad& f) {
   const int n = ctx.layout.count;
+  const AttributePlanes* planes = planesOf(t);
   for (int i = 0; i < 4; ++i) {
     const std::array<float, 3>& b = q.bary[i];
     // Perspective-correct weights: b_k / w_k renormalised (screen-space b, clip-space 1/w).
@@ -30,7 +38,8 @@ void interpolate(const FragmentContext& ctx, const Prim& t, const RasterQuad& q,
     if (invW != 0.0f)
       for (float& w : p) w /= invW;
     std::array<float, kMaxVaryings>& out = f.varyings[i];
-    for (int j = 0; j < n; ++j) {
+    if (planes) evaluatePlanes(*planes, ctx.layout, q.x + (i & 1), q.y + (i >> 1), out);
+    for (int j = 0; j < n && !planes; ++j) {
       const float v0 = t.varyings[0][j], v1 = t.varyings[1][j], v2 = t.varyings[2][j];
       switch (ctx.layout.mode[j]) {
       case Interpolation::Perspective:

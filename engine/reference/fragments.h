@@ -1,9 +1,11 @@
 #pragma once
 // The per-tile back end of the reference pipeline: one set-up triangle's (line's, point's) quads inside one
-// tile through interpolation (pixel centres: perspective-correct, noperspective, flat from vertex 0), the
+// tile through interpolation (pixel centres: perspective-correct, noperspective, flat from vertex 0;
+// triangles with llvmpipe's plane equations, interpolation.h), the
 // fragment stage and the merger. Early fragment tests (depth/stencil before the shader) when the shader
 // cannot discard and alpha-to-coverage is off; late tests otherwise (then the order is the spec's: shader,
 // discard, sample mask, alpha to coverage, alpha to one, depth/stencil, blend).
+#include "reference/interpolation.h"
 #include "reference/lines.h"
 #include "reference/pipeline.h"
 #include "reference/raster.h"
@@ -18,6 +20,7 @@ struct BinnedTriangle {
   std::array<float, 3> invW{}; // 1 / w_clip
   std::array<float, 3> z{};    // framebuffer z
   std::array<std::array<float, kMaxVaryings>, 3> varyings{};
+  AttributePlanes planes; // llvmpipe's interpolation (interpolation.h); barycentrics when not valid
 };
 
 // A line or point after setup. Vertex 0 is the first vertex (the provoking one; for polygon modes its

@@ -1,4 +1,7 @@
 // shaders/lib/textures.glsl and the texturing lines of lit.frag.glsl as C++, function by function.
+// dFdx / dFdy are lavapipe's (lp_bld_quad.c): each pixel differences along its own row and down its own
+// column of the quad, not the quad's top-left pair; a distance field's width is so nonlinear that the
+// coarse form moved its 0.5 threshold by up to 115/255 at untuned sizes.
 #include "reference/lit_texturing.h"
 
 #include "gfx/texturing.h"
@@ -15,7 +18,19 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 using Quad2 = std::array<vec2, 4>;
+using Quad3 = std::array<vec3, 4>;
 using Quad4 = std::array<vec4, 4>;
+
+// GLSL dFdx / dFdy of a vector at pixel i of the quad, as llvmpipe computes them (quadDfdxAt in pipeline.h:
+// along the pixel's own row, down its own column).
+template <class V>
+V dFdxAt(const std::array<V, 4>& q, int i) {
+  return i < 2 ? q[1] - q[0] : q[3] - q[2];
+}
+template <class V>
+V dFdyAt(const std::array<V, 4>& q, int i) {
+  return (i & 1) == 0 ? q[2] - q[0] : q[3] - q[1];
+}
 
 constexpr int kBaseColor = 0, kEmissive = 1, kOcclusion = 2, kNormal = 3, kDetail = 4;
 
@@ -82,10 +97,10 @@ vec4 sampleBicubic(const LitBindings& b, vec2 uv) {
 Quad4 sampleSummedArea(const LitBindings& b, const Quad2& st) {
   const BoundTexture& t = bound(b, kBaseColor);
   const vec2 size(b.textureBlock->size), inv(b.textureBlock->size.z, b.textureBlock->size.w);
-  const vec2 du = glm::abs(st[1] - st[0]), dv = glm::abs(st[2] - st[0]); // dFdx, dFdy (coarse)
-  const vec2 half = 0.5f * glm::max(vec2(du.x + dv.x, du.y + dv.y) * size, vec2(1.0f));
   Quad4 out;
   for (int i = 0; i < 4; ++i) {
+    const vec2 du = glm::abs(dFdxAt(st, i)), dv = glm::abs(dFdyAt(st, i));
+    const vec2 half = 0.5f * glm::max(vec2(du.x + dv.x, du.y + dv.y) * size, vec2(1.0f));
     const vec2 lo = glm::clamp(st[i] * size - half, vec2(0.0f), size);
     const vec2 hi = glm::clamp(st[i] * size + half, vec2(0.0f), size);
     const float area = std::max((hi.x - lo.x) * (hi.y - lo.y), 1e-6f);
@@ -118,9 +133,11 @@ Quad4 baseColorTexels(const LitBindings& b, const FragmentQuad& q) {
   case 2: {
     const Quad4 texel = sampleQuad(t.sampler, *t.texture, st);
     const std::array<float, 4> d = {texel[0].r, texel[1].r, texel[2].r, texel[3].r};
-    const float width = std::abs(quadDfdx(d)) + std::abs(quadDfdy(d));
     Quad4 out;
-    for (int i = 0; i < 4; ++i) out[i] = vec4(1.0f, 1.0f, 1.0f, shading::rtrDistanceCoverage(d[i], width));
+    for (int i = 0; i < 4; ++i) {
+      const float width = std::abs(quadDfdxAt(d, i)) + std::abs(quadDfdyAt(d, i)); // fwidth, per pixel
+      out[i] = vec4(1.0f, 1.0f, 1.0f, shading::rtrDistanceCoverage(d[i], width));
+    }
     return out;
   }
   case 3:
@@ -156,14 +173,13 @@ void sampleQuadTextures(const LitBindings& b, const FragmentQuad& q, const std::
     const Quad2 st = slotUvs(b, kNormal, q);
     const Quad4 texel = sampleSlot(b, kNormal, st);
     const float scale = b.textureBlock->slot[kNormal].row1.w;
-    const vec3 p0 = worldPosition(q, 0);
-    const vec3 dpdx = worldPosition(q, 1) - p0, dpdy = worldPosition(q, 2) - p0; // coarse, as llvmpipe
-    const vec2 duvdx = st[1] - st[0], duvdy = st[2] - st[0];
+    const Quad3 world = {worldPosition(q, 0), worldPosition(q, 1), worldPosition(q, 2), worldPosition(q, 3)};
     for (int i = 0; i < 4; ++i) {
       vec3 t = vec3(texel[i]) * 2.0f - 1.0f;
       t.x *= scale;
       t.y *= scale;
-      out.normal[i] = shading::rtrPerturbNormal(normal[i], dpdx, dpdy, duvdx, duvdy, t);
+      out.normal[i] = shading::rtrPerturbNormal(normal[i], dFdxAt(world, i), dFdyAt(world, i), dFdxAt(st, i),
+                                                dFdyAt(st, i), t);
     }
   }
   if (has(b, kOcclusion)) {

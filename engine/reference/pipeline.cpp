@@ -140,6 +140,7 @@ void Device::Impl::emit(Worker& w, const ClipPolygonVertex* const v[3]) {
   }
   const int n = call->varyings.count;
   for (int k = 0; k < 3; ++k) std::copy_n(v[k]->v.varyings.begin(), n, t.varyings[k].begin());
+  setupPlanes(rv, t.invW, t.varyings, call->varyings, t.setup.order, target.samples > 1, fma, t.planes);
   const uint32_t id = static_cast<uint32_t>(w.tris.size() - 1);
   const TriangleSetup& s = t.setup;
   for (int32_t ty = (s.y0 & ~1) / kTileSize; ty <= s.y1 / kTileSize; ++ty)

@@ -100,13 +100,21 @@ public:
   virtual void run(const FragmentQuad& quad, FragmentQuadOutput& out) const = 0;
 };
 
-// Coarse derivatives as the spec allows them for a 2x2 quad (what llvmpipe computes): dFdx is the
-// difference along the quad's top row, dFdy down its left column, the same for all four pixels.
+// Coarse derivatives of a 2x2 quad: dFdx is the difference along the quad's top row, dFdy down its left
+// column, the same for all four pixels. llvmpipe's texture LOD uses these (lp_build_rho).
 inline float quadDfdx(const std::array<float, 4>& v) {
   return v[1] - v[0];
 }
 inline float quadDfdy(const std::array<float, 4>& v) {
   return v[2] - v[0];
+}
+// The shader's dFdx / dFdy at pixel i as llvmpipe computes them (lp_bld_quad.c lp_build_ddx/ddy): the
+// difference along the pixel's own row, and down its own column (what GLSL calls fine derivatives).
+inline float quadDfdxAt(const std::array<float, 4>& v, int i) {
+  return i < 2 ? v[1] - v[0] : v[3] - v[2];
+}
+inline float quadDfdyAt(const std::array<float, 4>& v, int i) {
+  return (i & 1) == 0 ? v[2] - v[0] : v[3] - v[1];
 }
 
 struct DrawCall {

@@ -32,6 +32,48 @@ glm::vec2 toTexels(const gfx::SamplerDesc& desc, const Texture& tex, int level, 
   return {st.x * float(tex.width(level)), st.y * float(tex.height(level))};
 }
 
+// float -> int truncation (cvttps2dq) for in-range values; NaN gives 0 (lavapipe's result there is
+// undefined, every address mode then clamps or masks it).
+int32_t truncToInt(float x) {
+  if (!(x == x)) return 0;
+  constexpr float kLimit = 1073741824.0f; // 2^30
+  return int32_t(std::trunc(x < -kLimit ? -kLimit : (x > kLimit ? kLimit : x)));
+}
+
+// lavapipe's nearest texel index along one axis (see sampler.h, lavapipeWrap), before the border test:
+// in [0, size) except for ClampToBorder, which may return anything outside (the border colour).
+int32_t lavapipeNearest(AddressMode mode, float s, int32_t size, bool normalized) {
+  const float len = float(size);
+  const float scaled = normalized ? s * len : s;
+  switch (mode) {
+  case AddressMode::Repeat:
+    if ((size & (size - 1)) == 0) return detail::floorToInt(scaled) & (size - 1);
+    {
+      // lp_build_fract_safe: s - floor(s), kept below 1; then times the size, truncated.
+      const float f = std::isfinite(s) ? std::min(s - std::floor(s), 0.99999994f) : 0.0f;
+      return std::clamp(truncToInt(f * len), 0, size - 1);
+    }
+  case AddressMode::ClampToEdge:
+    return std::clamp(truncToInt(scaled), 0, size - 1);
+  case AddressMode::ClampToBorder:
+    return std::clamp(detail::floorToInt(scaled), -1, size);
+  case AddressMode::MirroredRepeat: {
+    // lp_build_coord_mirror: 2 (s/2 - round(s/2)) in [-1, 1], its absolute value (NaN -> 0), then scaled.
+    float c = s * 0.5f;
+    c = c - std::nearbyint(c); // roundps: to nearest, ties to even
+    c = c + c;
+    c = std::fabs(c);
+    if (!(c > 0.0f)) c = 0.0f;
+    return std::min(truncToInt(c * len), size - 1);
+  }
+  case AddressMode::MirrorClampToEdge:
+    return std::min(truncToInt(std::fabs(scaled)), size - 1);
+  case AddressMode::Count:
+    break;
+  }
+  return 0;
+}
+
 std::array<float, 4> xs(const Quad2& q) {
   return {q[0].x, q[1].x, q[2].x, q[3].x};
 }
@@ -131,11 +173,28 @@ glm::vec4 fetchTexel(const gfx::SamplerDesc& desc, const Texture& tex, int level
   return tex.texel(level, layer, x, y);
 }
 
+namespace detail {
+
+glm::vec4 nearestTexel(const gfx::SamplerDesc& desc, const Texture& tex, int level, int layer, glm::vec2 st,
+                       const SamplerModel& model) {
+  if (!model.lavapipeWrap) {
+    const glm::vec2 uv = toTexels(desc, tex, level, st);
+    return fetchTexel(desc, tex, level, layer, floorToInt(uv.x), floorToInt(uv.y));
+  }
+  const int32_t w = tex.width(level), h = tex.height(level);
+  const bool normalized = !desc.unnormalizedCoordinates;
+  const int32_t x = lavapipeNearest(desc.addressU, st.x, w, normalized);
+  const int32_t y = lavapipeNearest(desc.addressV, st.y, h, normalized);
+  if (x < 0 || x >= w || y < 0 || y >= h) return borderColor(desc); // only ClampToBorder gets here
+  return tex.texel(level, layer, x, y);
+}
+
+} // namespace detail
+
 glm::vec4 filterLevel(const gfx::SamplerDesc& desc, const Texture& tex, int level, int layer, Filter filter,
-                      glm::vec2 st, const SamplerModel&) {
+                      glm::vec2 st, const SamplerModel& model) {
+  if (filter == Filter::Nearest) return detail::nearestTexel(desc, tex, level, layer, st, model);
   const glm::vec2 uv = toTexels(desc, tex, level, st);
-  if (filter == Filter::Nearest)
-    return fetchTexel(desc, tex, level, layer, detail::floorToInt(uv.x), detail::floorToInt(uv.y));
   return detail::bilinear(uv.x, uv.y,
                           [&](int32_t i, int32_t j) { return fetchTexel(desc, tex, level, layer, i, j); });
 }

@@ -49,6 +49,15 @@
 //                lambda = log2(rho_max / N), N probes at (i / (N + 1) - 1/2) along the major axis,
 //                each filtered with the sampler's min filter and mipmap mode.
 //
+//   lavapipeWrap the nearest filter's texel index per address mode as llvmpipe computes it in float32
+//                (lp_build_sample_wrap_nearest), which differs from the spec's floor-then-wrap only where
+//                the scaled coordinate is exactly a texel edge: repeat s * size floored, masked (power-of-two
+//                sizes) or frac(s) * size truncated (others); clamp-to-edge s * size truncated, clamped;
+//                clamp-to-border floored; mirrored-repeat mirrored in normalized space first,
+//                |2 (s/2 - roundEven(s/2))| * size truncated, clamped to size - 1 (so an edge in a mirrored
+//                copy goes to the texel the spec's floor would not pick); mirror-clamp-to-edge |s * size|
+//                truncated, clamped. Off (kSpec): floor(u), then wrapTexel.
+//
 // Limits (not implemented): 1D/3D images and cube arrays, the 8-bit path for cube maps (lavapipe takes it
 // for RGBA8_UNORM cubes with nearest filters; only their mip lerp would round differently), texel offsets,
 // gather, LOD queries, min/max reduction modes, anisotropic filtering for cube maps and for textureLod
@@ -75,9 +84,10 @@ struct SamplerModel {
   bool fastLog2 = true;
   bool unorm8Fixed = true;
   AnisoMethod aniso = AnisoMethod::Ewa;
+  bool lavapipeWrap = true;
 };
 inline constexpr SamplerModel kLavapipe{};
-inline constexpr SamplerModel kSpec{false, false, AnisoMethod::Probes};
+inline constexpr SamplerModel kSpec{false, false, AnisoMethod::Probes, false};
 
 using Quad2 = std::array<glm::vec2, 4>; // per pixel of a 2x2 quad: (x + (i & 1), y + (i >> 1))
 using Quad3 = std::array<glm::vec3, 4>;

@@ -34,6 +34,11 @@ glm::vec4 bilinear(float u, float v, const Fetch& fetch) {
          (1.0f - a) * b * fetch(i0, j0 + 1) + a * b * fetch(i0 + 1, j0 + 1);
 }
 
+// The nearest filter's texel of (level, layer) at st: the spec's floor and wrap (model.lavapipeWrap off) or
+// lavapipe's per-mode arithmetic (see sampler.h); the border colour where ClampToBorder leaves the level.
+glm::vec4 nearestTexel(const gfx::SamplerDesc& desc, const Texture& tex, int level, int layer, glm::vec2 st,
+                       const SamplerModel& model);
+
 // Image level(s) selection for a clamped lambda (the spec's d', nearest and linear mipmapping).
 struct LevelPick {
   gfx::Filter filter = gfx::Filter::Nearest; // magFilter when magnified, else minFilter

@@ -12,7 +12,7 @@ namespace {
 using Rgba8 = std::array<int, 4>;
 
 Rgba8 fetch8(const gfx::SamplerDesc& desc, const Texture& tex, int level, int layer, int32_t i, int32_t j) {
-  const glm::vec4 v = fetchTexel(desc, tex, level, layer, i, j); // texels are byte / 255: exact inverse
+  const glm::vec4 v = fetchTexel(desc, tex, level, layer, i, j); // byte * kUnorm8Scale: lround recovers it
   return {int(std::lround(v.r * 255.0f)), int(std::lround(v.g * 255.0f)), int(std::lround(v.b * 255.0f)),
           int(std::lround(v.a * 255.0f))};
 }
@@ -41,7 +41,12 @@ Rgba8 filter8(const gfx::SamplerDesc& desc, const Texture& tex, int level, int l
               glm::vec2 st) {
   const float u = desc.unnormalizedCoordinates ? st.x : st.x * float(tex.width(level));
   const float v = desc.unnormalizedCoordinates ? st.y : st.y * float(tex.height(level));
-  if (filter == gfx::Filter::Nearest) return fetch8(desc, tex, level, layer, floorToInt(u), floorToInt(v));
+  if (filter ==
+      gfx::Filter::Nearest) { // the SoA path's texel choice (the AoS one is the same for these modes)
+    const glm::vec4 t = nearestTexel(desc, tex, level, layer, st, kLavapipe);
+    return {int(std::lround(t.r * 255.0f)), int(std::lround(t.g * 255.0f)), int(std::lround(t.b * 255.0f)),
+            int(std::lround(t.a * 255.0f))};
+  }
   int32_t i0, j0;
   int wu, wv;
   fixedCoord(u, i0, wu);
@@ -72,7 +77,7 @@ glm::vec4 sampleUnorm8(const gfx::SamplerDesc& desc, const Texture& tex, int lay
     const int w = int(p.delta * 256.0f); // FPToSI: truncation; 0 skips the second level
     if (w > 0) c = lerp8(w, c, filter8(desc, tex, p.lo, layer, p.filter, st));
   }
-  return glm::vec4(float(c[0]), float(c[1]), float(c[2]), float(c[3])) / 255.0f;
+  return glm::vec4(float(c[0]), float(c[1]), float(c[2]), float(c[3])) * kUnorm8Scale; // as a fetch
 }
 
 } // namespace rtr::ref::detail

@@ -33,7 +33,7 @@ struct Tables {
   std::array<float, 256> unorm, srgbExact, srgbLavapipe;
   Tables() {
     for (int c = 0; c < 256; ++c) {
-      unorm[size_t(c)] = float(c) / 255.0f;
+      unorm[size_t(c)] = float(c) * kUnorm8Scale; // lavapipe's UNORM8 fetch: times the rounded 1/255
       srgbExact[size_t(c)] = srgb8ToLinearExact(uint8_t(c));
       srgbLavapipe[size_t(c)] = srgb8ToLinearLavapipe(uint8_t(c));
     }

@@ -2,8 +2,10 @@
 // ref::Texture: a TextureImage (core/texture_image.h) decoded once into what the reference sampler reads:
 // per mip level, per array layer (cube face), linear float RGBA texels, the values lavapipe's sampler
 // sees before it filters (the spec orders "sRGB to linear conversion" before filtering):
-//   RGBA8_UNORM   v / 255 (the spec's UNORM conversion; exact in float for every byte)
-//   RGBA8_SRGB    RGB through the sRGB EOTF, alpha v / 255. Two decoders:
+//   RGBA8_UNORM   v * float(1/255), as lavapipe converts every 8-bit UNORM value it fetches or filters
+//                 (lp_build_unsigned_norm_to_float: a multiply by the rounded reciprocal). That is the spec's
+//                 v / 255 give or take one ulp; the ulp decides ties (a distance field's 0.5 threshold).
+//   RGBA8_SRGB    RGB through the sRGB EOTF, alpha as UNORM. Two decoders:
 //                 Lavapipe (default): llvmpipe 22.3's lp_build_srgb_to_linear, which the sampler uses for
 //                   every 8-bit sRGB fetch (no table): c <= 15 ? c / (12.6 * 255) : the cubic
 //                   0.0023 + 0.0030 x + 0.6935 x^2 + 0.3012 x^3 with x = c / 255. Its error against the
@@ -25,6 +27,9 @@
 #include <vector>
 
 namespace rtr::ref {
+
+// lavapipe's UNORM8 -> float scale (see the file comment).
+inline constexpr float kUnorm8Scale = float(1.0 / 255.0);
 
 enum class SrgbDecode : uint8_t { Lavapipe, Exact };
 

@@ -9,6 +9,12 @@
 //   by position), except where a texture's alpha decides coverage. The clear colour is magenta, which no
 //   lit surface in these scenes produces.
 // - 4 samples: at most 0.1 % of pixels over 8/255.
+// - Sizes: 320x180, the size the scenes were composed at, and two sizes nobody tuned them for (kUntuned): an
+//   odd one (333x187, where a new user found texel-edge ties and distance-field edges that differed
+//   before the reference followed lavapipe's interpolation and derivatives) and a prime one (257x149), at
+//   1 and 4 samples each. There every scene, at 1 and at 4 samples, must meet the stricter rule of the
+//   issue that found the ties (12): colours within 2/255 on >= 99.9 % of pixels (measured when added: at
+//   most 2 pixels of a frame over 2/255, max 43/255 on one 4x edge pixel), plus equal coverage at 1x.
 // Scenes that only the Vulkan backend can draw (effects with their own shaders: the CPU has C++ twins of
 // the built-in shaders only) are checked to fail on the CPU with one clear line instead.
 #include "core/image_compare.h"
@@ -20,11 +26,14 @@
 #include "support/paths.h"
 
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <memory>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace rtr::test {
 namespace {
@@ -87,6 +96,73 @@ std::vector<std::string> coverageDifferences(const Image& a, const Image& b, siz
   return out;
 }
 
+struct Size {
+  uint32_t width, height;
+};
+constexpr Size kComposed{320, 180};
+// Untuned sizes (see the file comment): an odd one and a prime one.
+constexpr Size kUntuned[] = {{333, 187}, {257, 149}};
+
+// "default-msaa4"; at an untuned size "default-333x187-msaa4".
+std::string label(const Case& c, int samples, Size size) {
+  std::string out = c.name;
+  if (size.width != kComposed.width || size.height != kComposed.height)
+    out += "-" + std::to_string(size.width) + "x" + std::to_string(size.height);
+  return out + (samples == 4 ? "-msaa4" : "");
+}
+
+// Renders `c` on both backends at `size` and `samples` and checks the rules of the file comment; on a
+// mismatch writes both images to test-output/cross.
+void checkScene(const Case& c, int samples, Size size) {
+  const bool untuned = size.width != kComposed.width || size.height != kComposed.height;
+  const std::string name = label(c, samples, size);
+  SCOPED_TRACE(name);
+  const fs::path file = (c.shared ? sharedDir() : sourceDir()) / c.file;
+  Backends& b = backends();
+  ASSERT_TRUE(b.vulkan && b.cpu) << "a backend failed to start";
+  auto scene = scene::loadScene(file);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+
+  render::FrameOptions f;
+  f.width = size.width;
+  f.height = size.height;
+  f.samples = samples;
+  f.clear = kMagenta;
+  auto vk = b.vulkan->render(*scene, f);
+  ASSERT_TRUE(vk.ok()) << vk.error().message;
+  auto cpu = b.cpu->render(*scene, f);
+  ASSERT_TRUE(cpu.ok()) << cpu.error().message;
+  EXPECT_TRUE(b.vulkan->validationMessages().empty()) << b.vulkan->validationMessages().front();
+  ASSERT_FALSE(looksBlank(*vk, 0.02)) << "the Vulkan image is one flat colour";
+
+  // At the untuned sizes the issue's rule for every scene and both sample counts: 2/255 on >= 99.9 %.
+  const GoldenRule rule = untuned ? GoldenRule{} : crossBackendRule(c.name, samples);
+  auto match = imagesMatch(*vk, *cpu, "cross/" + name, rule);
+  EXPECT_TRUE(match);
+  if (samples == 1 && !(!c.shared && alphaDecidesCoverage(c.name))) {
+    const auto diff = coverageDifferences(*vk, *cpu);
+    std::ostringstream list;
+    for (const auto& d : diff) list << " (" << d << ")";
+    EXPECT_TRUE(diff.empty()) << "pixels covered on one backend only, first:" << list.str();
+  }
+  if (!match) {
+    const fs::path out = testOutputDir() / "cross";
+    fs::create_directories(out);
+    (void)writeImage(out / (name + ".vulkan.png"), *vk);
+    (void)writeImage(out / (name + ".cpu.png"), *cpu);
+  }
+}
+
+bool haveData(const Case& c) {
+  return fs::exists((c.shared ? sharedDir() : sourceDir()) / c.file);
+}
+
+std::string testName(std::string n) {
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+
 struct CrossParam {
   Case c;
   int samples;
@@ -96,41 +172,8 @@ class CrossBackend : public ::testing::TestWithParam<CrossParam> {};
 
 TEST_P(CrossBackend, CpuMatchesVulkan) {
   const CrossParam& p = GetParam();
-  const fs::path file = (p.c.shared ? sharedDir() : sourceDir()) / p.c.file;
-  if (!fs::exists(file)) GTEST_SKIP() << "test data not found: " << file;
-  Backends& b = backends();
-  ASSERT_TRUE(b.vulkan && b.cpu) << "a backend failed to start";
-  auto scene = scene::loadScene(file);
-  ASSERT_TRUE(scene.ok()) << scene.error().message;
-
-  render::FrameOptions f;
-  f.width = 320;
-  f.height = 180;
-  f.samples = p.samples;
-  f.clear = kMagenta;
-  auto vk = b.vulkan->render(*scene, f);
-  ASSERT_TRUE(vk.ok()) << vk.error().message;
-  auto cpu = b.cpu->render(*scene, f);
-  ASSERT_TRUE(cpu.ok()) << cpu.error().message;
-  EXPECT_TRUE(b.vulkan->validationMessages().empty()) << b.vulkan->validationMessages().front();
-  ASSERT_FALSE(looksBlank(*vk, 0.02)) << "the Vulkan image is one flat colour";
-
-  const std::string label = p.c.name + (p.samples == 4 ? "-msaa4" : "");
-  const GoldenRule rule = crossBackendRule(p.c.name, p.samples);
-  auto match = imagesMatch(*vk, *cpu, "cross/" + label, rule);
-  EXPECT_TRUE(match);
-  if (p.samples == 1 && !(!p.c.shared && alphaDecidesCoverage(p.c.name))) {
-    const auto diff = coverageDifferences(*vk, *cpu);
-    std::ostringstream list;
-    for (const auto& d : diff) list << " (" << d << ")";
-    EXPECT_TRUE(diff.empty()) << "pixels covered on one backend only, first:" << list.str();
-  }
-  if (!match) {
-    const fs::path out = testOutputDir() / "cross";
-    fs::create_directories(out);
-    (void)writeImage(out / (label + ".vulkan.png"), *vk);
-    (void)writeImage(out / (label + ".cpu.png"), *cpu);
-  }
+  if (!haveData(p.c)) GTEST_SKIP() << "test data not found: " << p.c.file;
+  checkScene(p.c, p.samples, kComposed);
 }
 
 std::vector<CrossParam> params() {
@@ -142,11 +185,22 @@ std::vector<CrossParam> params() {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CrossBackend, ::testing::ValuesIn(params()),
                          [](const ::testing::TestParamInfo<CrossParam>& i) {
-                           std::string n = i.param.c.name + (i.param.samples == 4 ? "_msaa4" : "_1x");
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
+                           return testName(i.param.c.name + (i.param.samples == 4 ? "_msaa4" : "_1x"));
                          });
+
+// The same rules at the untuned sizes: one test per scene (both sizes, 1 and 4 samples, four renders per
+// backend), so the suite gains one process per scene rather than four.
+class CrossBackendUntuned : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CrossBackendUntuned, CpuMatchesVulkanAtOddAndPrimeSizes) {
+  const Case& c = GetParam();
+  if (!haveData(c)) GTEST_SKIP() << "test data not found: " << c.file;
+  for (const Size& size : kUntuned)
+    for (int samples : {1, 4}) checkScene(c, samples, size);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CrossBackendUntuned, ::testing::ValuesIn(cases()),
+                         [](const ::testing::TestParamInfo<Case>& i) { return testName(i.param.name); });
 
 // The one demo scene the CPU cannot draw: its effect runs its own GLSL. It must say so in one line.
 TEST(CrossBackendLimits, CustomEffectIsAClearCpuError) {

@@ -45,15 +45,25 @@ TEST(Texture, LavapipeSrgbIsLlvmpipesCubicAndRoundTrips) {
 }
 
 TEST(Texture, DecodesEachFormat) {
-  // UNORM: v / 255. sRGB: RGB through the chosen curve, alpha v / 255.
+  // UNORM: v times float(1/255), as lavapipe converts (the spec's v / 255 within one ulp, for every byte).
+  // sRGB: RGB through the chosen curve, alpha as UNORM.
   auto u = Texture::build(rgba8(TexelFormat::RGBA8_UNORM, 1, 1, 1, {0, 51, 188, 255}));
   ASSERT_TRUE(u.ok());
-  EXPECT_EQ(u->texel(0, 0, 0, 0), glm::vec4(0.0f, 51.0f / 255.0f, 188.0f / 255.0f, 1.0f));
+  const float scale = float(1.0 / 255.0);
+  EXPECT_EQ(u->texel(0, 0, 0, 0), glm::vec4(0.0f, 51.0f * scale, 188.0f * scale, 255.0f * scale));
+  EXPECT_NE(51.0f * scale, 51.0f / 255.0f); // a byte where the two conversions differ (by one ulp)
+  for (int c = 0; c < 256; ++c) {
+    auto t = Texture::build(rgba8(TexelFormat::RGBA8_UNORM, 1, 1, 1, {uint8_t(c), 0, 0, 0}));
+    ASSERT_TRUE(t.ok());
+    const float v = t->texel(0, 0, 0, 0).r;
+    EXPECT_LE(std::fabs(v - float(c) / 255.0f), std::nextafter(1.0f, 2.0f) - 1.0f) << "byte " << c;
+    EXPECT_EQ(std::lround(v * 255.0f), c) << "byte " << c;
+  }
   auto s = Texture::build(rgba8(TexelFormat::RGBA8_SRGB, 1, 1, 1, {188, 188, 10, 188}), SrgbDecode::Exact);
   ASSERT_TRUE(s.ok());
   EXPECT_NEAR(s->texel(0, 0, 0, 0).r, 0.50289f, 5e-5f);
   EXPECT_NEAR(s->texel(0, 0, 0, 0).b, 10.0f / 255.0f / 12.92f, 1e-7f);
-  EXPECT_EQ(s->texel(0, 0, 0, 0).a, 188.0f / 255.0f); // alpha is not sRGB-encoded
+  EXPECT_EQ(s->texel(0, 0, 0, 0).a, 188.0f * float(1.0 / 255.0)); // alpha is not sRGB-encoded
   auto sl = Texture::build(rgba8(TexelFormat::RGBA8_SRGB, 1, 1, 1, {188, 0, 0, 0}));
   ASSERT_TRUE(sl.ok());
   EXPECT_EQ(sl->texel(0, 0, 0, 0).r, srgb8ToLinearLavapipe(188)); // the default decoder is lavapipe's
