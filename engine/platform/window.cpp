@@ -2,6 +2,7 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <algorithm>
 #include <chrono>
 
 namespace rtr::platform {
@@ -20,6 +21,7 @@ struct WindowCallbacks {
 };
 
 bool InputState::keyDown(int glfwKey) const {
+  if (std::find(keysHeld.begin(), keysHeld.end(), glfwKey) != keysHeld.end()) return true;
   return window && glfwKey >= GLFW_KEY_SPACE && glfwKey <= GLFW_KEY_LAST &&
          glfwGetKey(window, glfwKey) == GLFW_PRESS;
 }

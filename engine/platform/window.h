@@ -22,7 +22,8 @@ struct InputState {                                   // one frame of input, fil
   bool pressed[3] = {};                               // went down this frame
   double scroll = 0;                                  // wheel steps this frame
   std::vector<int> keysPressed;                       // GLFW_KEY_* that went down this frame
-  bool keyDown(int glfwKey) const;                    // held now
+  std::vector<int> keysHeld;                          // held besides the window's (scripted input, tests)
+  bool keyDown(int glfwKey) const;                    // held now (the window's keys or keysHeld)
   bool uiWantsMouse = false, uiWantsKeyboard = false; // ImGui captured them (set by ImGuiLayer)
 
   // Set by Window (not part of the contract): the window the held-key query asks.

@@ -4,7 +4,7 @@
 // glslang's relaxed Vulkan rules (shader::CompileOptions::relaxedUniforms = userUniformBlock()) into one
 // std140 block, set 0, binding kUserUniformBinding (shadertoy_source.h), named kUserUniformBlockName.
 // This file turns that block's reflection into a list of editable values (sliders, colour pickers: see
-// platform/user_uniforms_ui.h) and packs them into the bytes the pass uploads:
+// app/user_uniforms_ui.h) and packs them into the bytes the pass uploads:
 //
 //   auto compiled = compileShadertoyFile(path);               // relaxed uniforms on
 //   uniforms.update(compiled.compilation.spirv.reflection, compiled.source);

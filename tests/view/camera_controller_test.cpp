@@ -2,7 +2,7 @@
 // promises (orbit keeps the distance, pan moves eye and target equally, zoom never passes the target,
 // fly moves along the view direction, framing contains the scene's bounds).
 #include "core/projection.h"
-#include "platform/camera_controller.h"
+#include "app/camera_controller.h"
 #include "render/camera_setup.h"
 #include "scene/meshes.h"
 
@@ -12,7 +12,7 @@
 #include <glm/matrix.hpp>
 #include <gtest/gtest.h>
 
-namespace rtr::platform {
+namespace rtr::app {
 namespace {
 
 constexpr float kEps = 1e-4f;
@@ -185,4 +185,4 @@ TEST(CameraController, FramingContainsTheBounds) {
 }
 
 } // namespace
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -1,9 +1,9 @@
 // The viewer's animation clock: play, pause, step and loop, checked against exact arithmetic.
-#include "platform/viewer_clock.h"
+#include "app/viewer_clock.h"
 
 #include <gtest/gtest.h>
 
-namespace rtr::platform {
+namespace rtr::app {
 namespace {
 
 TEST(AnimationClock, PlaysAnAnimatedSceneFromTheStartTime) {
@@ -54,4 +54,4 @@ TEST(AnimationClock, StillSceneDoesNotPlay) {
 }
 
 } // namespace
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -1,11 +1,11 @@
 // The viewer's ImGui panels, headless: a bare ImGui context (no backend, io.DisplaySize set, the font
 // atlas built by hand) runs real frames, and the mouse is driven through io as a backend would.
-#include "platform/viewer_panels.h"
+#include "app/viewer_panels.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 
-namespace rtr::platform {
+namespace rtr::app {
 namespace {
 
 class Panels : public ::testing::Test {
@@ -96,4 +96,4 @@ TEST(FrameHistory, RingKeepsTheLast240FramesInOrder) {
 }
 
 } // namespace
-} // namespace rtr::platform
+} // namespace rtr::app

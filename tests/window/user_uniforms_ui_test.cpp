@@ -1,8 +1,8 @@
-// The user-uniform widgets (platform/user_uniforms_ui.h) driven headless: an ImGui context without any
+// The user-uniform widgets (app/user_uniforms_ui.h) driven headless: an ImGui context without any
 // backend, the mouse set through ImGuiIO, so a click on a slider or a checkbox is a real ImGui
 // interaction. Checked: the value follows the click, it is marked edited (so it survives a reload of the
 // same shader) and the packed bytes carry it; reset goes back to the file's default.
-#include "platform/user_uniforms_ui.h"
+#include "app/user_uniforms_ui.h"
 #include "playground/shadertoy_source.h"
 
 #include <cstring>
@@ -38,7 +38,7 @@ public:
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(ImVec2(400, 200));
     ImGui::Begin("uniforms", nullptr, ImGuiWindowFlags_NoDecoration);
-    const bool changed = platform::drawUserUniforms(u);
+    const bool changed = app::drawUserUniforms(u);
     if (min) *min = ImGui::GetItemRectMin();
     if (max) *max = ImGui::GetItemRectMax();
     itemWidth = ImGui::CalcItemWidth(); // a slider's frame (the item's rect also holds its label)

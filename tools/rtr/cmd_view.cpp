@@ -7,13 +7,13 @@
 // a temporary and renamed (core/image_io.h). Validation messages are printed and fail the run (exit 1).
 #include "cmd_view.h"
 
+#include "app/viewer_input.h"
+#include "app/viewer_panels.h"
+#include "app/viewer_session.h"
 #include "core/image_io.h"
 #include "key_script.h"
 #include "platform/imgui_layer.h"
 #include "platform/presenter.h"
-#include "platform/viewer_input.h"
-#include "platform/viewer_panels.h"
-#include "platform/viewer_session.h"
 #include "platform/window.h"
 #include "scene/load.h"
 #include "vk/context.h"
@@ -78,7 +78,7 @@ struct ViewRig {
   std::unique_ptr<platform::Window> window;
   std::unique_ptr<vk::Context> ctx;
   std::unique_ptr<platform::Presenter> presenter;
-  std::unique_ptr<platform::ViewerSession> session;
+  std::unique_ptr<app::ViewerSession> session;
   std::unique_ptr<platform::ImGuiLayer> imgui;
 };
 
@@ -100,12 +100,12 @@ Result<ViewRig> openRig(const ViewArgs& args, const render::FrameOptions& frame,
   if (!presenter) return presenter.error();
   rig.presenter = std::move(*presenter);
   rig.presenter->setCaptureOverlay(args.screenshotUi);
-  platform::ViewerOptions vo;
+  app::ViewerOptions vo;
   vo.scene = args.input;
   vo.frame = frame;
   vo.time = args.time;
   vo.play = args.screenshot.empty();
-  auto session = platform::ViewerSession::create(std::move(*scene), vo, *rig.ctx);
+  auto session = app::ViewerSession::create(std::move(*scene), vo, *rig.ctx);
   if (!session) return session.error();
   rig.session = std::move(*session);
   for (const auto& w : rig.session->scene().warnings)
@@ -122,7 +122,7 @@ Result<ViewRig> openRig(const ViewArgs& args, const render::FrameOptions& frame,
 int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const KeyScript& keys) {
   using clock = std::chrono::steady_clock;
   const bool fixed = !args.screenshot.empty();
-  platform::FrameHistory history;
+  app::FrameHistory history;
   bool showUi = rig.imgui != nullptr;
   auto last = clock::now();
   for (int i = 0; fixed ? i < args.frames : !rig.window->shouldClose(); ++i) {
@@ -141,7 +141,7 @@ int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const Ke
       rig.session->clock().set(args.time + i / 60.0);
     else
       rig.session->clock().advance(dt);
-    const platform::ViewerRequests req = platform::applyViewerInput(*rig.session, input, dt, glm::vec2(fb));
+    const app::ViewerRequests req = app::applyViewerInput(*rig.session, input, dt, glm::vec2(fb));
     if (req.quit && !fixed) rig.window->requestClose();
     if (req.toggleUi) showUi = !showUi;
     if (fixed) rig.session->clock().set(args.time + i / 60.0); // a step key must not move the fixed time
@@ -154,7 +154,7 @@ int runLoop(ViewRig& rig, const ViewArgs& args, const ResizeAt& resize, const Ke
     if (!image) return badInput("view", image.error().message);
     ImDrawData* overlay = nullptr;
     if (rig.imgui) {
-      if (showUi) platform::drawViewerPanels(*rig.session, history);
+      if (showUi) app::drawViewerPanels(*rig.session, history);
       overlay = rig.imgui->render();
     }
     const bool last = fixed && i == args.frames - 1;

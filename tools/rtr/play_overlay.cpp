@@ -1,6 +1,6 @@
 #include "play_overlay.h"
 
-#include "platform/user_uniforms_ui.h"
+#include "app/user_uniforms_ui.h"
 
 #include <imgui.h>
 
@@ -37,7 +37,7 @@ bool drawPlayOverlay(const OverlayText& t, playground::ProgramUniforms* uniforms
   ImGui::SetNextWindowBgAlpha(0.7f);
   bool changed = false;
   if (ImGui::Begin("uniforms", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
-    changed = platform::drawProgramUniforms(*uniforms);
+    changed = app::drawProgramUniforms(*uniforms);
   ImGui::End();
   return changed;
 }

@@ -3,15 +3,15 @@
 // shown by the presenter with the overlay on top.
 // Interactive: t from the real clock (from --time; F6 pauses, F5 restarts), an orbit camera (left drag
 // orbits, right or middle drag or Shift+left pans, the wheel zooms, Z or Home frames the subject again;
-// platform/camera_controller.h) that starts from what `rtr play -o` shows, F12 screenshot, Escape quit.
-// The effect JSON, its shader files and their #includes are watched (playground/file_watcher.h): a change
-// reloads them (EffectPlayer::reload); a failed reload keeps the last good effect on screen, its messages
-// in the overlay and on stderr.
+// app/camera_input.h, the viewer's rules) that starts from what `rtr play -o` shows, F12 screenshot, Escape
+// quit. The effect JSON, its shader files and their #includes are watched (playground/file_watcher.h): a
+// change reloads them (EffectPlayer::reload); a failed reload keeps the last good effect on screen, its
+// messages in the overlay and on stderr.
 // --screenshot OUT --frames N: frames 0..N-1 at t = T + i/F with the file's camera (no input), frame N-1
 // as presented written to OUT (a float frame is written as it is, as headless writes it), so it equals
 // `rtr play EFFECT.json -o OUT --frames N` at the same size.
+#include "app/camera_input.h"
 #include "core/image_io.h"
-#include "platform/camera_controller.h"
 #include "play_overlay.h"
 #include "play_pipeline.h"
 #include "play_surface.h"
@@ -37,7 +37,7 @@ struct EffectSession {
   std::unique_ptr<playground::FileWatcher> watcher; // interactive only
   std::optional<ResizeAt> resize;
   std::filesystem::path afterReload; // RTR_PLAY_AFTER_RELOAD
-  platform::CameraController camera;
+  app::CameraController camera;
   bool screenshotMode() const { return !args.screenshot.empty(); }
 };
 
@@ -52,12 +52,6 @@ struct EffectLoop {
   Clock::time_point last = Clock::now();
 };
 
-platform::SceneSphere sphereOf(const scene::Scene& scene) {
-  glm::vec3 lo, hi;
-  render::sceneBounds(scene, lo, hi);
-  return {0.5f * (lo + hi), std::max(0.5f * glm::length(hi - lo), 1e-3f)};
-}
-
 // The camera rtr play -o uses at this aspect: the subject's first camera, else the framing one.
 scene::Camera defaultCamera(const scene::Scene& scene, float aspect) {
   return scene.cameras.empty() ? render::framingCamera(scene, aspect) : scene.cameras.front();
@@ -67,19 +61,13 @@ scene::Camera defaultCamera(const scene::Scene& scene, float aspect) {
 // so the first drag starts from what is on screen.
 void syncUntouched(EffectSession& s, float aspect) {
   if (s.camera.moved()) return;
-  s.camera.reset(defaultCamera(s.player->scene(), aspect), sphereOf(s.player->scene()));
+  s.camera.reset(defaultCamera(s.player->scene(), aspect), app::sceneSphere(s.player->scene()));
 }
 
-// Mouse on the camera (unless ImGui holds it), as rtr view binds it.
+// Mouse on the camera (unless ImGui holds it): the viewer's rules (app/camera_input.h).
 void applyMouse(EffectSession& s, glm::ivec2 fb) {
   const platform::InputState& in = s.surface.window->input();
-  if (in.uiWantsMouse) return;
-  const glm::vec2 d(in.mouseDelta);
-  const bool shift = in.keyDown(GLFW_KEY_LEFT_SHIFT) || in.keyDown(GLFW_KEY_RIGHT_SHIFT);
-  if (in.buttons[0] && !shift && (d.x != 0 || d.y != 0)) s.camera.orbit(d);
-  if ((in.buttons[1] || in.buttons[2] || (in.buttons[0] && shift)) && (d.x != 0 || d.y != 0))
-    s.camera.pan(d, float(fb.y));
-  if (in.scroll != 0) s.camera.zoom(in.scroll);
+  if (!in.uiWantsMouse) app::driveCameraMouse(s.camera, in, float(fb.y));
 }
 
 void handleKeys(EffectSession& s, EffectLoop& l, glm::ivec2 fb) {
@@ -92,7 +80,7 @@ void handleKeys(EffectSession& s, EffectLoop& l, glm::ivec2 fb) {
     if (key == GLFW_KEY_F12) l.screenshotKey = true;
     if (key == GLFW_KEY_Z || key == GLFW_KEY_HOME) {
       const float aspect = float(fb.x) / float(std::max(fb.y, 1));
-      s.camera.frame(render::framingCamera(s.player->scene(), aspect), sphereOf(s.player->scene()));
+      s.camera.frame(render::framingCamera(s.player->scene(), aspect), app::sceneSphere(s.player->scene()));
     }
   }
 }

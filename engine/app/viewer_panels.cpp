@@ -1,4 +1,4 @@
-#include "platform/viewer_panels.h"
+#include "app/viewer_panels.h"
 
 #include "gfx/pipeline_desc.h"
 
@@ -8,7 +8,7 @@
 #include <imgui.h>
 #include <string>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 void FrameHistory::push(float ms) {
   values_[size_t(next_)] = ms;
@@ -211,4 +211,4 @@ void drawViewerPanels(ViewerSession& session, const FrameHistory& history) {
   if (edited) session.markEdited();
 }
 
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -10,11 +10,11 @@
 // camera list for the duration of the render only.
 // Limits: a changed view is recorded afresh (the renderer uploads the scene per record); an unchanged one
 // (camera, time, size, edits) reuses the last frame. The CPU frame blocks the window while it renders.
+#include "app/camera_controller.h"
+#include "app/viewer_clock.h"
 #include "core/image.h"
 #include "core/image_compare.h"
 #include "core/result.h"
-#include "platform/camera_controller.h"
-#include "platform/viewer_clock.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -29,7 +29,7 @@ namespace rtr::vk {
 class Context;
 }
 
-namespace rtr::platform {
+namespace rtr::app {
 
 enum class BackendView : uint8_t { Vulkan, Cpu, Difference, Count }; // B cycles them
 const char* backendViewName(BackendView view);
@@ -117,4 +117,4 @@ private:
   std::string status_;
 };
 
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 struct SceneSphere { // what the controller knows of the scene: its bounding sphere (for framing, speeds)
   glm::vec3 center{0.0f};
@@ -71,4 +71,4 @@ private:
   bool fly_ = false, moved_ = false;
 };
 
-} // namespace rtr::platform
+} // namespace rtr::app

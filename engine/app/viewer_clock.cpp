@@ -1,8 +1,8 @@
-#include "platform/viewer_clock.h"
+#include "app/viewer_clock.h"
 
 #include <cmath>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 AnimationClock::AnimationClock(std::pair<float, float> range, double start)
     : start_(range.first), end_(range.second), time_(start), playing_(range.second > range.first) {}
@@ -19,4 +19,4 @@ void AnimationClock::step(int frames) {
   time_ += frames * kStep;
 }
 
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -1,5 +1,6 @@
-#include "platform/viewer_session.h"
+#include "app/viewer_session.h"
 
+#include "app/camera_input.h"
 #include "core/image_convert.h"
 #include "render/camera_setup.h"
 #include "scene/animation.h"
@@ -8,7 +9,7 @@
 #include <chrono>
 #include <glm/geometric.hpp>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 const char* backendViewName(BackendView view) {
   switch (view) {
@@ -48,9 +49,7 @@ Result<std::unique_ptr<ViewerSession>> ViewerSession::create(scene::Scene scene,
 }
 
 SceneSphere ViewerSession::sphere() const {
-  glm::vec3 lo, hi;
-  render::sceneBounds(scene_, lo, hi);
-  return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
+  return sceneSphere(scene_);
 }
 
 // Until the user moves it, the controller follows the camera rtr render would use at this pose (a
@@ -178,4 +177,4 @@ Result<Image> ViewerSession::renderFrame(int width, int height) {
   return shown.type == PixelType::F32 ? toU8(shown) : shown;
 }
 
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -1,4 +1,4 @@
-#include "platform/camera_controller.h"
+#include "app/camera_controller.h"
 
 #include "core/projection.h"
 
@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-namespace rtr::platform {
+namespace rtr::app {
 namespace {
 
 // Heading -> unit view direction; yaw 0, pitch 0 looks down world -Z.
@@ -113,4 +113,4 @@ void CameraController::rebuild() {
   moved_ = true;
 }
 
-} // namespace rtr::platform
+} // namespace rtr::app

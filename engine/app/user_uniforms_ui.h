@@ -9,7 +9,7 @@
 #include "playground/program_load.h"
 #include "playground/user_uniforms.h"
 
-namespace rtr::platform {
+namespace rtr::app {
 
 // The widgets of one pass's uniforms, plus a line per skipped one. True when a value changed this frame.
 bool drawUserUniforms(playground::UserUniforms& uniforms);
@@ -18,4 +18,4 @@ bool drawUserUniforms(playground::UserUniforms& uniforms);
 // any) and re-packs the bytes when something changed. True when a value changed this frame.
 bool drawProgramUniforms(playground::ProgramUniforms& uniforms);
 
-} // namespace rtr::platform
+} // namespace rtr::app

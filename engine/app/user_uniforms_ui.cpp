@@ -1,4 +1,4 @@
-#include "platform/user_uniforms_ui.h"
+#include "app/user_uniforms_ui.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <imgui.h>
 #include <string>
 
-namespace rtr::platform {
+namespace rtr::app {
 namespace {
 
 using playground::UserUniform;
@@ -96,4 +96,4 @@ bool drawProgramUniforms(playground::ProgramUniforms& uniforms) {
   return changed;
 }
 
-} // namespace rtr::platform
+} // namespace rtr::app

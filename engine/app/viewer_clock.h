@@ -5,7 +5,7 @@
 // animations keeps a still time. Pure arithmetic, no clock source: the caller passes elapsed seconds.
 #include <utility>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 class AnimationClock {
 public:
@@ -33,4 +33,4 @@ private:
   bool playing_ = false;
 };
 
-} // namespace rtr::platform
+} // namespace rtr::app

@@ -3,8 +3,8 @@
 // ImGui::NewFrame and ImGui::Render) and touches only what it is given, so the panels run headless in
 // tests with a bare ImGui context (no backend). Functions returning bool report an edit that changes the
 // picture (the session's CPU frame is then stale: ViewerSession::markEdited).
-#include "platform/viewer_clock.h"
-#include "platform/viewer_session.h"
+#include "app/viewer_clock.h"
+#include "app/viewer_session.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
 
@@ -12,7 +12,7 @@
 #include <optional>
 #include <vector>
 
-namespace rtr::platform {
+namespace rtr::app {
 
 // The last kFrames frame times (ms) as a ring, in the order ImGui::PlotLines reads with an offset.
 class FrameHistory {
@@ -52,4 +52,4 @@ bool drawPipelineToggles(render::FrameOptions& frame, const std::vector<int>& sa
 // Everything above, in their windows, for one frame of the session.
 void drawViewerPanels(ViewerSession& session, const FrameHistory& history);
 
-} // namespace rtr::platform
+} // namespace rtr::app
