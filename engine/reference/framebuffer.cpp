@@ -257,11 +257,16 @@ void writeColorBytes(gfx::ColorFormat format, const uint8_t* px, uint8_t writeMa
 }
 
 namespace {
-// The mean of four bytes rounded to nearest with halves to even, as lavapipe's resolve rounds (measured:
-// a mean of 0.5 reads 0, of 127.5 reads 128): the float mean converted with round-to-nearest-even.
+// The mean of four UNORM8 samples as lavapipe's resolve computes it (u_blitter's resolve shader: each
+// sample fetched as byte * float(1/255), summed in float in sample order, times 1/4, stored as v * 255
+// rounded to nearest even). Where the byte mean is a half (the four bytes sum to 2 mod 4) the float
+// rounding of that chain, not an even-odd rule, decides the side: a mean of 0.5 reads 0 and of 127.5 reads
+// 128 (measured), of 204.5 (199, 199, 199, 221) reads 205. Found with random smooth-coloured triangles at
+// 4x (tests/raster_rules/interpolation_test.cpp), where halves-to-even differed on ~1.5 % of pixels.
 uint8_t meanOfFour(uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
-  const uint32_t sum = a + b + c + d, q = sum >> 2, r = sum & 3;
-  return uint8_t(q + (r > 2 || (r == 2 && (q & 1))));
+  constexpr float k = float(1.0 / 255.0); // lavapipe's UNORM8 fetch scale (texture.h kUnorm8Scale)
+  const float sum = ((float(a) * k + float(b) * k) + float(c) * k) + float(d) * k;
+  return encodeUnorm8(sum * 0.25f);
 }
 } // namespace
 
@@ -289,7 +294,7 @@ Image Framebuffer::resolve(int target) const {
       }
       return im;
     }
-    // UNORM: mean of the four stored bytes, rounded to nearest, halves to even.
+    // UNORM: the float mean of the four stored samples (meanOfFour).
     for (size_t p = 0; p < pixels; ++p) {
       const uint8_t* s = &buf[p * 16];
       for (int c = 0; c < 4; ++c) im.u8[p * 4 + c] = meanOfFour(s[c], s[4 + c], s[8 + c], s[12 + c]);

@@ -10,9 +10,10 @@
 // Sample s of pixel (x, y) is element ((y * width + x) * samples + s).
 //
 // resolve(): samples == 1 copies; samples == 4 averages the four samples as lavapipe 22.3.6 does (measured
-// here): UNORM bytes averaged and rounded to nearest (halves to even); sRGB colour decoded to linear,
-// averaged and encoded (DESIGN.md's "plain mean of the 8-bit values" holds for UNORM only); half floats
-// averaged. Returns the Image a readback of the resolved attachment would give.
+// here): UNORM samples averaged in float as its resolve shader does (byte * float(1/255), summed in
+// sample order, * 1/4, stored rounded to nearest even); sRGB colour decoded to linear, averaged and
+// encoded (DESIGN.md's "plain mean of the 8-bit values" holds for UNORM only, up to that rounding); half
+// floats averaged. Returns the Image a readback of the resolved attachment would give.
 #include "core/image.h"
 #include "core/result.h"
 #include "gfx/pipeline_desc.h"

@@ -1,17 +1,14 @@
 // Varying interpolation (note §2.4.1; the reference follows llvmpipe's plane equations,
 // engine/reference/interpolation.h): triangles whose vertices carry different colours and different clip
 // w (perspective-correct interpolation), at target sizes nobody tuned (odd 333x187, prime 257x149), drawn
-// by lavapipe and by the reference, must store the same bytes at every pixel at 1 sample. A colour channel
-// rounds to its byte as v * 255 to nearest, so any pixel whose interpolated value is within an ulp or two
-// of a rounding boundary shows a difference in the interpolation arithmetic; thousands of pixels make
-// that certain.
-// Tolerance: none at 1 sample. At 4 samples lavapipe's resolved bytes are not followed bit for bit yet
-// (about 1.5 % of these pixels read one level higher on lavapipe, interior pixels included, though
-// constant colours and the centre offset agree): there every byte must be within 1/255.
+// by lavapipe and by the reference, must store the same bytes at every pixel, at 1 and 4 samples. A colour
+// channel rounds to its byte as v * 255 to nearest, so any pixel whose interpolated value is within an
+// ulp or two of a rounding boundary shows a difference in the interpolation arithmetic, and at 4 samples
+// every edge pixel whose samples' bytes sum to 2 mod 4 checks the resolve's rounding (halves to even
+// differed from lavapipe's float mean on ~1.5 % of these pixels); thousands of pixels make both certain.
+// Tolerance: none.
 #include "rules_support.h"
 
-#include <algorithm>
-#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -45,15 +42,7 @@ TEST(InterpolationAgreement, SmoothColoursMatchLavapipeBitForBitAtUntunedSizes) 
         const DrawRequest r = randomTriangles(s.w, s.h, samples, seed);
         const Image vk = renderOn(Which::Vulkan, r), ref = renderOn(Which::Reference, r);
         ASSERT_FALSE(vk.empty());
-        ASSERT_EQ(vk.u8.size(), ref.u8.size());
-        if (samples == 1) {
-          EXPECT_EQ(compareImages(vk, ref), "");
-          continue;
-        }
-        int worst = 0;
-        for (size_t i = 0; i < vk.u8.size(); ++i)
-          worst = std::max(worst, std::abs(int(vk.u8[i]) - int(ref.u8[i])));
-        EXPECT_LE(worst, 1) << "largest byte difference at 4 samples";
+        EXPECT_EQ(compareImages(vk, ref), "");
       }
 }
 
