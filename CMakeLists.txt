@@ -12,6 +12,37 @@ endif()
 # -Wno-restrict: GCC 12 false positive in std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Wno-restrict)
 
+# RTR_SANITIZE=ON: everything (engine, rtr CLI, tests) with AddressSanitizer (LeakSanitizer included)
+# and UndefinedBehaviorSanitizer, in its own build folder (tools/dev.sh test --sanitize uses build-asan).
+# -O1 -g rather than Release's -O2: the ASan documentation's recommendation, it compiles faster (the whole
+# tree is rebuilt from scratch in CI), keeps stacks complete enough to read (few inlined frames) and costs
+# little run time, which is spent mostly in lavapipe and the validation layer (not instrumented).
+# Assertions stay on (no NDEBUG): a failed assert is as much a bug as a sanitizer report.
+# -fno-sanitize-recover=all: the first UB report ends the process with an error, so its test fails.
+# The run-time options (halt on error, leak detection, suppressions) are set per test in tests/.
+option(RTR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RTR_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RTR_SANITIZE needs GCC or Clang")
+  endif()
+  set(RTR_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${RTR_SANITIZE_FLAGS} -O1 -g)
+  add_link_options(${RTR_SANITIZE_FLAGS})
+  # tools/sanitizers/keep_modules_loaded.cpp (why there) goes into every executable. Compiled here, at
+  # configure time, so that add_link_options can name it without a target every executable depends on.
+  set(keep_src ${PROJECT_SOURCE_DIR}/tools/sanitizers/keep_modules_loaded.cpp)
+  set(keep_obj ${CMAKE_BINARY_DIR}/keep_modules_loaded.o)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${keep_src})
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -c -O1 -fPIC ${keep_src} -o ${keep_obj} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cannot compile ${keep_src}")
+  endif()
+  add_link_options("$<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${keep_obj}>")
+  foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+    string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+  endforeach()
+endif()
+
 # Debian packages, found once (third_party/ holds only this glue).
 include(third_party/dependencies.cmake)
 

@@ -7,6 +7,19 @@ set(RTR_TEST_ENV
     "RTR_SHARED_DIR=${RTR_SHARED_DIR}"
     "RTR_CLI=${CMAKE_BINARY_DIR}/rtr")
 
+# Sanitizer build (RTR_SANITIZE, see the top CMakeLists.txt): the run-time options (halt on the first
+# report with exit code 99, leak detection, the suppressions) from tools/sanitizers/options.env, where
+# each is explained; tools/dev.sh test --sanitize exports the same ones.
+if(RTR_SANITIZE)
+  set(san ${PROJECT_SOURCE_DIR}/tools/sanitizers)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${san}/options.env)
+  file(STRINGS ${san}/options.env options REGEX "^[A-Z_]+=")
+  foreach(option ${options})
+    string(REPLACE "@DIR@" "${san}" option "${option}")
+    list(APPEND RTR_TEST_ENV "${option}")
+  endforeach()
+endif()
+
 # rtr_add_test_folder(<folder> <libs...>): builds tests/<folder>/*_test.cpp into rtr_<folder>_tests.
 function(rtr_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -74,4 +87,17 @@ if(TARGET rtr_window_tests)
 endif()
 if(TARGET rtr_view_tests)
   add_dependencies(rtr_view_tests rtr)
+endif()
+
+# tools/dev.sh test --sanitize --ci builds only this: what CI's sanitizer step runs (the loaders', the
+# reference's and the CLI's bad-input tests, and the fuzz corpus replays when tests/fuzz defines them).
+add_custom_target(rtr_sanitize_ci)
+add_dependencies(rtr_sanitize_ci rtr rtr_test_report rtr_core_tests rtr_reference_tests rtr_scene_tests
+                 rtr_cli_tests)
+if(TARGET rtr_fuzz_support)
+  get_property(fuzz_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/fuzz PROPERTY BUILDSYSTEM_TARGETS)
+  list(FILTER fuzz_targets INCLUDE REGEX "^rtr_fuzz_replay_")
+  if(fuzz_targets)
+    add_dependencies(rtr_sanitize_ci ${fuzz_targets})
+  endif()
 endif()

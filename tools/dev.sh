@@ -2,6 +2,9 @@
 # rtr developer entry point.
 #   tools/dev.sh demo   install what is missing, build (Release), render the default scene to out/default.png
 #   tools/dev.sh test   the same set-up, then the whole test suite through ctest
+#   tools/dev.sh test --sanitize [--ci] [ctest args]
+#                       the same in build-asan/, built with ASan + UBSan (RTR_SANITIZE=ON); --ci builds and
+#                       runs only what CI's sanitizer step covers (see sanitize_ci below)
 #   tools/dev.sh build  set-up and build only
 # Each step skips what is already done: packages already installed, an existing build tree, an
 # up-to-date build (ninja's own no-op).
@@ -60,6 +63,46 @@ setup() {
   ensure_build
 }
 
+# --- sanitizer build (docs/reliability.md, "Sanitizers") --------------------------------------------
+asan_build="$root/build-asan"
+# CI's sanitizer step: the loaders' (tests/scene, tests/core), the reference's, the CLI's bad-input tests
+# and the fuzz corpus replays, selected by ctest name prefix (folder name + dot), and the one build target
+# (tests/CMakeLists.txt, rtr_sanitize_ci) that holds exactly the binaries they run.
+sanitize_ci_regex='^(scene|core|reference)\.|^cli\..*(BadInput|TextureInput)|^fuzz\.replay\.'
+
+ensure_asan_build() { # $1: target to build
+  if [ ! -f "$asan_build/build.ninja" ]; then
+    say "configuring (RelWithDebInfo, RTR_SANITIZE=ON) in build-asan/"
+    cmake -S "$root" -B "$asan_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRTR_SANITIZE=ON
+  fi
+  say "building ${1} in build-asan/"
+  cmake --build "$asan_build" --parallel "$(nproc)" --target "$1"
+}
+
+# The run-time options (tools/sanitizers/options.env, also set on every ctest entry by tests/CMakeLists.txt)
+# exported here too, so ctest's test discovery and any entry registered without that environment use them.
+export_sanitizer_options() {
+  local line
+  while IFS= read -r line; do
+    case "$line" in [A-Z]*=*) export "${line//@DIR@/$root/tools/sanitizers}" ;; esac
+  done <"$root/tools/sanitizers/options.env"
+}
+
+test_sanitize() {
+  local ci=0
+  if [ "${1:-}" = "--ci" ]; then ci=1; shift; fi
+  ensure_packages
+  ensure_runtime_dir
+  export_sanitizer_options
+  if [ $ci -eq 1 ]; then
+    ensure_asan_build rtr_sanitize_ci
+    ctest --test-dir "$asan_build" --output-on-failure --parallel "$(nproc)" -R "$sanitize_ci_regex" "$@"
+  else
+    ensure_asan_build all
+    ctest --test-dir "$asan_build" --output-on-failure --parallel "$(nproc)" "$@"
+  fi
+}
+
 cmd=${1:-help}
 shift || true
 case "$cmd" in
@@ -72,6 +115,11 @@ case "$cmd" in
     say "wrote $root/out/default.png in $(awk "BEGIN{printf \"%.2f\", $end-$start}") s"
     ;;
   test)
+    if [ "${1:-}" = "--sanitize" ]; then
+      shift
+      test_sanitize "$@"
+      exit
+    fi
     setup
     # Tests always run with validation on; each test asserts zero validation messages itself.
     ctest --test-dir "$build" --output-on-failure --parallel "$(nproc)" "$@"
@@ -80,7 +128,7 @@ case "$cmd" in
     setup
     ;;
   *)
-    echo "usage: tools/dev.sh demo|test|build" >&2
+    echo "usage: tools/dev.sh demo|build|test [--sanitize [--ci]] [ctest args]" >&2
     exit 2
     ;;
 esac

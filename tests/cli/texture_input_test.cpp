@@ -29,33 +29,16 @@ using Bytes = std::vector<uint8_t>;
 constexpr int kTimeLimitSeconds = 120; // a load that fails must fail fast; this only catches hangs
 constexpr int kTimedOut = 124;         // timeout(1)'s exit code
 
-// ---- Running the CLI with a time limit (runCli has none) ----------------------------------------------
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+// ---- Reading files ------------------------------------------------------------------------------------
 
 Bytes slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return Bytes(std::istreambuf_iterator<char>(in), {});
 }
 
-CliRun runTimed(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::string cmd = "timeout -k 5 " + std::to_string(kTimeLimitSeconds) + " " + quote(cliPath().string());
-  for (const auto& a : args) cmd += " " + quote(a);
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  cmd += " </dev/null >" + quote(out.string()) + " 2>" + quote(err.string());
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  const Bytes o = slurp(out), e = slurp(err);
-  r.out.assign(o.begin(), o.end());
-  r.err.assign(e.begin(), e.end());
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+// The CLI with a time limit (runCli's, which also fails the test on a sanitizer report in the child).
+CliRun runTimed(const std::vector<std::string>& args) {
+  return runCli(args, kTimeLimitSeconds);
 }
 
 // ---- Writing the images --------------------------------------------------------------------------------
@@ -524,8 +507,7 @@ TEST_P(RenderTextureInput, OneLineExitTwoNoFile) {
   const fs::path outDir = scratchDir("cli", "texture-input-" + c.name + "-" + backend);
   const fs::path output = outDir / "out.png";
   const CliRun r = runTimed({"render", doc.string(), "-o", output.string(), "--width", "32", "--height", "32",
-                             "--backend", backend},
-                            outDir);
+                             "--backend", backend});
   ASSERT_NE(r.exitCode, kTimedOut) << "hung for " << kTimeLimitSeconds << " s";
   EXPECT_EQ(r.exitCode, 2) << r.err;
   std::vector<fs::path> left;
@@ -575,8 +557,7 @@ TEST_P(RenderTextureGood, SameDocumentsWithAGoodImageRender) {
     writeText(files / name, text);
     const fs::path outDir = scratchDir("cli", "texture-input-good-" + name + "-" + backend);
     const CliRun r = runTimed({"render", (files / name).string(), "-o", (outDir / "out.png").string(),
-                               "--width", "32", "--height", "32", "--backend", backend},
-                              outDir);
+                               "--width", "32", "--height", "32", "--backend", backend});
     EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
     EXPECT_TRUE(fs::exists(outDir / "out.png")) << name;
   }

@@ -13,6 +13,7 @@
 #include "gltf_generated.h"
 #include "render_fixture.h"
 #include "scene/animation.h"
+#include "support/sanitizer_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -558,6 +559,7 @@ CliRun runRtr(const fs::path& dir, const std::vector<std::string>& args) {
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
   std::ifstream in(dir / "err.txt");
   r.err.assign(std::istreambuf_iterator<char>(in), {});
+  expectNoSanitizerReport(r.err, "rtr render");
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "support/run_cli.h"
 
 #include "support/paths.h"
+#include "support/sanitizer_report.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -47,6 +48,7 @@ CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds) {
   r.err = readBytes(base.string() + ".err");
   std::filesystem::remove(base.string() + ".out");
   std::filesystem::remove(base.string() + ".err");
+  expectNoSanitizerReport(r.err, "rtr " + (args.empty() ? std::string() : args.front()));
   return r;
 }
 

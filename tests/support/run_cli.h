@@ -16,6 +16,7 @@ struct CliRun {
 std::filesystem::path cliPath(); // $RTR_CLI, else buildDir()/rtr
 // With `timeoutSeconds` > 0 the child is killed after that long (exit code 124, coreutils' timeout):
 // for runs that end on an event (a window waiting for a reload) rather than by themselves.
+// A sanitizer report on the child's stderr adds a test failure (support/sanitizer_report.h).
 CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds = 0);
 
 // A fresh empty folder testOutputDir()/suite/name for one test's files.
