@@ -32,7 +32,10 @@ function(rtr_add_test_folder folder)
   # Properties are set by a script that ctest runs after the discovery (the gtest include file, listed
   # before it, defines ${target}_TESTS): gtest_discover_tests(PROPERTIES) flattens its arguments in CMake
   # 3.25, so a list value such as ENVIRONMENT kept only its first entry and every property after it was lost.
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}." TEST_LIST ${target}_TESTS)
+  # DISCOVERY_TIMEOUT: listing the tests took over the default 5 s on the loaded 2-core machine (6 s measured
+  # for rtr_core_tests at load 16), more in the sanitizer build; a timeout there fails every entry.
+  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_PREFIX "${folder}."
+                       TEST_LIST ${target}_TESTS)
   set(props ${CMAKE_CURRENT_BINARY_DIR}/${target}_properties.cmake)
   file(WRITE ${props} "if(${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES ENVIRONMENT "
                       "[==[${RTR_TEST_ENV}]==] FIXTURES_REQUIRED report)\nendif()\n")
