@@ -43,6 +43,18 @@ if(RTR_SANITIZE)
   endforeach()
 endif()
 
+# libFuzzer harnesses (tests/fuzz, docs/reliability.md): the whole tree gets coverage instrumentation and
+# ASan + UBSan, the harnesses link libFuzzer. Its own build folder (tools/fuzz.sh uses build-fuzz).
+option(RTR_FUZZ "Build the libFuzzer harnesses with -fsanitize=fuzzer,address,undefined (needs clang)" OFF)
+if(RTR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RTR_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -Wno-unknown-warning-option)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Debian packages, found once (third_party/ holds only this glue).
 include(third_party/dependencies.cmake)
 

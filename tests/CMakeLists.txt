@@ -78,6 +78,9 @@ rtr_add_test_folder(playground rtr_playground rtr_testsupport_vk)
 rtr_add_test_folder(window rtr_app rtr_platform)
 rtr_add_test_folder(view rtr_app rtr_platform)
 
+# The fuzz harnesses: libFuzzer targets under RTR_FUZZ, corpus replays (fuzz.replay.NAME) in every build.
+add_subdirectory(fuzz)
+
 # The CLI tests run the built rtr binary.
 if(TARGET rtr_cli_tests)
   add_dependencies(rtr_cli_tests rtr)

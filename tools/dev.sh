@@ -6,6 +6,8 @@
 #                       the same in build-asan/, built with ASan + UBSan (RTR_SANITIZE=ON); --ci builds and
 #                       runs only what CI's sanitizer step covers (see sanitize_ci below)
 #   tools/dev.sh build  set-up and build only
+#   tools/dev.sh fuzz NAME SECONDS   run one libFuzzer harness (tools/fuzz.sh; clang-14 build in build-fuzz/)
+#   tools/dev.sh fuzz list           the harness names
 # Each step skips what is already done: packages already installed, an existing build tree, an
 # up-to-date build (ninja's own no-op).
 set -euo pipefail
@@ -127,8 +129,13 @@ case "$cmd" in
   build)
     setup
     ;;
+  fuzz)
+    # The fuzz build is its own tree (build-fuzz/, clang-14); fuzz.sh installs clang if it is missing.
+    [ "${1:-}" = list ] || ensure_packages
+    exec "$root/tools/fuzz.sh" "$@"
+    ;;
   *)
-    echo "usage: tools/dev.sh demo|build|test [--sanitize [--ci]] [ctest args]" >&2
+    echo "usage: tools/dev.sh demo|build|test [--sanitize [--ci]] [ctest args] | fuzz NAME SECONDS | fuzz list" >&2
     exit 2
     ;;
 esac

@@ -1,5 +1,7 @@
 #include "scene/json_reader.h"
 
+#include "core/one_line.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -148,7 +150,8 @@ Result<Json> parse(const std::string& text, const std::filesystem::path& file) {
 
 bool Document::fail(const std::string& path, const std::string& message) {
   if (!error_)
-    error_ = Error{(file_.empty() ? std::string("<text>") : file_.string()) + ": " + path + ": " + message};
+    error_ = Error{escapeControl((file_.empty() ? std::string("<text>") : file_.string()) + ": " + path +
+                                 ": " + message)};
   return false;
 }
 

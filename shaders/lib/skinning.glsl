@@ -13,6 +13,15 @@ struct DeformedVertex {
   vec3 normal;
 };
 
+// Built member by member rather than as DeformedVertex(p, n): C++ accepts that aggregate form only from
+// GCC 10 / clang 16 on, and the fuzz build (tools/fuzz.sh) compiles this file with clang 14.
+DeformedVertex deformedVertex(vec3 position, vec3 normal) {
+  DeformedVertex v;
+  v.position = position;
+  v.normal = normal;
+  return v;
+}
+
 // Linear blend skinning, u = Σ_i w_i B_i M_i^-1 p (note §4.4), with the blended matrix A = Σ_i w_i (B_i M_i^-1)
 // given by the three rows of its 3x4 affine part (the weighted sum of the joints' rows).
 //
@@ -30,7 +39,7 @@ DeformedVertex linearBlendSkin(vec4 row0, vec4 row1, vec4 row2, vec3 p, vec3 n) 
   vec3 c2 = vec3(row0.z, row1.z, row2.z);
   vec3 c12 = cross(c1, c2);
   vec3 normal = n.x * c12 + n.y * cross(c2, c0) + n.z * cross(c0, c1);
-  return DeformedVertex(position, dot(c0, c12) < 0.0f ? -normal : normal);
+  return deformedVertex(position, dot(c0, c12) < 0.0f ? -normal : normal);
 }
 
 // The weight of a joint's dual quaternion in the blend, sign-aligned with the first joint's (Kavan et al.):
@@ -53,7 +62,7 @@ DeformedVertex dualQuaternionSkin(vec4 real, vec4 dual, vec3 p, vec3 n) {
   vec3 dv = vec3(d.x, d.y, d.z);
   vec3 position = p + 2.0f * cross(rv, cross(rv, p) + r.w * p) + 2.0f * (r.w * dv - d.w * rv + cross(rv, dv));
   vec3 normal = n + 2.0f * cross(rv, cross(rv, n) + r.w * n);
-  return DeformedVertex(position, normal);
+  return deformedVertex(position, normal);
 }
 
 #endif

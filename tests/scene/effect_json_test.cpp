@@ -173,6 +173,17 @@ TEST(EffectJson, BadEnumNameListsTheValidNames) {
             0u);
 }
 
+// Found by the effect_json fuzz harness (tests/fuzz/corpus/effect_json/bug-key-cr.json): a key holding an
+// escaped control character was quoted raw, so the one-line message broke in two.
+TEST(EffectJson, ControlCharactersInKeysAreEscapedInMessages) {
+  EXPECT_EQ(
+      errorOf(withState(R"({"rast\r": {}})")),
+      "fx.json: $.state: unknown key 'rast\\r' (valid: input_assembly, raster, multisample, depth, stencil, "
+      "blend)");
+  EXPECT_EQ(errorOf(withState(R"({"x\ny\u0001": 1})")).find_first_of("\r\n"), std::string::npos);
+  EXPECT_NE(errorOf(withState(R"({"x\ny\u0001": 1})")).find("'x\\ny\\x01'"), std::string::npos);
+}
+
 TEST(EffectJson, ContentErrors) {
   EXPECT_EQ(errorOf(R"({"fragment": "f.glsl"})"), "fx.json: $: missing required key 'vertex'");
   EXPECT_EQ(errorOf(R"({"vertex": "v.glsl"})"), "fx.json: $: missing required key 'fragment'");
