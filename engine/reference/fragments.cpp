@@ -66,13 +66,20 @@ void shadeQuad(void* user, const RasterQuad& q) {
   const bool front = facing(*job.prim);
   Framebuffer& fb = *ctx.fb;
 
+  std::array<std::array<float, 4>, 4> depth = q.depth;
+  if (const AttributePlanes* planes = planesOf(*job.prim))
+    for (int i = 0; i < 4; ++i)
+      for (uint32_t s = 0; s < fb.samples(); ++s) {
+        const SampleOffset o = fb.samples() == 1 ? kSample1x : kSamples4x[s];
+        depth[i][s] = evaluateDepth(*planes, q.x + (i & 1), q.y + (i >> 1), float(o.x) / float(kSubPixelOne),
+                                    float(o.y) / float(kSubPixelOne));
+      }
   std::array<uint8_t, 4> mask;
   uint8_t live = 0;
   for (int i = 0; i < 4; ++i) {
     mask[i] = q.mask[i] & ctx.sampleMask;
     if (mask[i] && !ctx.lateTests)
-      mask[i] =
-          depthStencil(fb, desc.depthStencil, q.x + (i & 1), q.y + (i >> 1), mask[i], q.depth[i], front);
+      mask[i] = depthStencil(fb, desc.depthStencil, q.x + (i & 1), q.y + (i >> 1), mask[i], depth[i], front);
     live |= static_cast<uint8_t>(mask[i] ? 1u << i : 0u);
   }
   if (!live) return;
@@ -95,7 +102,7 @@ void shadeQuad(void* user, const RasterQuad& q) {
     if (ctx.lateTests) {
       if (desc.multisample.alphaToCoverage) m &= alphaToCoverageMask(c.color[0].a, samples);
       if (!m) continue;
-      m = depthStencil(fb, desc.depthStencil, x, y, m, q.depth[i], front);
+      m = depthStencil(fb, desc.depthStencil, x, y, m, depth[i], front);
       if (!m) continue;
     }
     if (desc.multisample.alphaToOne)

@@ -57,6 +57,8 @@ void setupPlanes(const std::array<RasterVertex, 3>& pos, const std::array<float,
   const float w0 = invW[order[0]], w1 = invW[order[1]], w2 = invW[order[2]];
   const Plane w = plane(g, w0, w1, w2);
   out.w0 = w.a0, out.dwdx = w.dadx, out.dwdy = w.dady;
+  const Plane z = plane(g, p0.z, p1.z, p2.z);
+  out.z0 = z.a0, out.dzdx = z.dadx, out.dzdy = z.dady;
 
   const auto& v0 = varyings[order[0]];
   const auto& v1 = varyings[order[1]];
@@ -69,6 +71,12 @@ void setupPlanes(const std::array<RasterVertex, 3>& pos, const std::array<float,
       p = plane(g, v0[j], v1[j], v2[j]);
     out.a0[j] = p.a0, out.dadx[j] = p.dadx, out.dady[j] = p.dady;
   }
+}
+
+float evaluateDepth(const AttributePlanes& p, int32_t x, int32_t y, float sx, float sy) {
+  const float px = p.centre == 0.0f ? float(x) : float(x) + sx;
+  const float py = p.centre == 0.0f ? float(y) : float(y) + sy;
+  return evaluate(p.fused, p.z0, p.dzdx, p.dzdy, px, py);
 }
 
 void evaluatePlanes(const AttributePlanes& p, const VaryingLayout& layout, int32_t x, int32_t y,

@@ -18,7 +18,8 @@
 //   (odd widths/heights) are helpers too.
 // - Per-sample depth: screen-space linear z of the plane through the snapped vertices, computed in double
 //   from the exact edge functions and rounded to float. (llvmpipe builds its plane in float32, so the last
-//   bit may differ.)
+//   bit may differ; the fragment stage therefore tests triangles with llvmpipe's plane instead,
+//   interpolation.h, and this exact depth serves lines, points and the barycentric fallback.)
 // - Screen-space barycentrics at each pixel centre (also for helper pixels and uncovered centres);
 //   perspective-correct interpolation is the caller's step (weight by 1/w_i and renormalise).
 //

@@ -13,8 +13,9 @@
 //   odd one (333x187, where a new user found texel-edge ties and distance-field edges that differed
 //   before the reference followed lavapipe's interpolation and derivatives) and a prime one (257x149), at
 //   1 and 4 samples each. There every scene, at 1 and at 4 samples, must meet the stricter rule of the
-//   issue that found the ties (12): colours within 2/255 on >= 99.9 % of pixels (measured when added: at
-//   most 2 pixels of a frame over 2/255, max 43/255 on one 4x edge pixel), plus equal coverage at 1x.
+//   issue that found the ties (12): colours within 2/255 on >= 99.9 % of pixels (measured when added: 118 of
+//   the 120 frames without a pixel over 2/255, the other two with one pixel at 4/255), plus equal coverage at
+//   1x.
 // Scenes that only the Vulkan backend can draw (effects with their own shaders: the CPU has C++ twins of
 // the built-in shaders only) are checked to fail on the CPU with one clear line instead.
 #include "core/image_compare.h"
