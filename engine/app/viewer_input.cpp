@@ -38,12 +38,6 @@ ViewerRequests applyViewerInput(ViewerSession& session, const platform::InputSta
     case GLFW_KEY_H:
       r.toggleUi = true;
       break;
-    case GLFW_KEY_F12:
-      r.screenshot = true;
-      break;
-    case GLFW_KEY_ESCAPE:
-      r.quit = true;
-      break;
     default:
       break;
     }

@@ -94,7 +94,10 @@ int badInput(const std::string& command, const std::string& message) {
 }
 
 int reportValidation(const std::string& command, const render::Renderer& renderer) {
-  auto messages = renderer.validationMessages();
+  return reportValidation(command, renderer.validationMessages());
+}
+
+int reportValidation(const std::string& command, const std::vector<std::string>& messages) {
   for (const auto& m : messages) std::fprintf(stderr, "rtr %s: %s\n", command.c_str(), m.c_str());
   if (messages.empty()) return kExitOk;
   std::fprintf(stderr, "rtr %s: failed: %zu validation message(s)\n", command.c_str(), messages.size());
@@ -105,16 +108,6 @@ void printDevice(const render::Renderer& renderer) {
   const auto& d = renderer.device();
   std::printf("device: %s (driver %s, %s, Vulkan %s)\n", d.deviceName.c_str(), d.driverName.c_str(),
               d.driverInfo.c_str(), d.apiVersion.c_str());
-}
-
-std::string nextFreeImageName(const std::string& prefix) {
-  for (int i = 0; i < 10000; ++i) {
-    char number[8];
-    std::snprintf(number, sizeof number, "%04d", i);
-    const std::string name = prefix + "-" + number + ".png";
-    if (!std::filesystem::exists(name)) return name;
-  }
-  return prefix + "-9999.png"; // ten thousand screenshots: overwrite the last
 }
 
 } // namespace rtr::cli

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace rtr::cli {
 
@@ -42,8 +43,7 @@ Result<render::FrameOptions> frameOptions(const TargetArgs& args);
 int badInput(const std::string& command, const std::string& message);
 // Prints every validation message and returns kExitFailure when there is any; else kExitOk.
 int reportValidation(const std::string& command, const render::Renderer& renderer);
+int reportValidation(const std::string& command, const std::vector<std::string>& messages);
 void printDevice(const render::Renderer& renderer);
-// The windows' F12 screenshots: the first "<prefix>-NNNN.png" that does not exist in the working directory.
-std::string nextFreeImageName(const std::string& prefix);
 
 } // namespace rtr::cli

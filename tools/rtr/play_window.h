@@ -22,7 +22,8 @@ namespace rtr::cli {
 // it equals `rtr play FILE -o OUT --frames N` at the same size. Exit codes: 0, 1 (validation messages), 2
 // (bad input, no display: "no display: use rtr render, or run under xvfb-run"). Test hooks:
 // RTR_PLAY_RESIZE_AT=F:WxH resizes the window (glfwSetWindowSize) before frame F; RTR_PLAY_KEYS=F:KEY,...
-// adds key presses to frame F (they reach the keyboard texture, with --screenshot too; see play_surface.h).
+// adds key presses to frame F (they reach the keyboard texture, with --screenshot too; see
+// play_window_common.h).
 int runPlayWindow(const PlayArgs& args);
 
 } // namespace rtr::cli

@@ -1,10 +1,10 @@
-#include "play_overlay.h"
+#include "app/play_overlay.h"
 
 #include "app/user_uniforms_ui.h"
 
 #include <imgui.h>
 
-namespace rtr::cli {
+namespace rtr::app {
 
 bool drawPlayOverlay(const OverlayText& t, playground::ProgramUniforms* uniforms) {
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
@@ -37,9 +37,9 @@ bool drawPlayOverlay(const OverlayText& t, playground::ProgramUniforms* uniforms
   ImGui::SetNextWindowBgAlpha(0.7f);
   bool changed = false;
   if (ImGui::Begin("uniforms", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
-    changed = app::drawProgramUniforms(*uniforms);
+    changed = drawProgramUniforms(*uniforms);
   ImGui::End();
   return changed;
 }
 
-} // namespace rtr::cli
+} // namespace rtr::app

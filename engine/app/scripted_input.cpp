@@ -1,11 +1,12 @@
-#include "key_script.h"
+#include "app/scripted_input.h"
 
 #include <GLFW/glfw3.h>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
-namespace rtr::cli {
+namespace rtr::app {
 
 Result<KeyScript> parseKeyScript(const std::string& text, const std::string& what) {
   static const std::map<std::string, int> named = {{"space", GLFW_KEY_SPACE}, {"period", GLFW_KEY_PERIOD},
@@ -34,4 +35,13 @@ Result<KeyScript> parseKeyScript(const std::string& text, const std::string& wha
   return script;
 }
 
-} // namespace rtr::cli
+Result<ResizeAt> parseResizeAt(const std::string& text, const std::string& what) {
+  ResizeAt r;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d:%dx%d%c", &r.frame, &r.width, &r.height, &tail) != 3 || r.frame < 0 ||
+      r.width <= 0 || r.height <= 0)
+    return makeError(what + ": expected F:WxH (frame index, new window size)");
+  return r;
+}
+
+} // namespace rtr::app
