@@ -32,17 +32,17 @@ void drawStatsPanel(const ViewerSession& session, const FrameHistory& history) {
                    std::max(2.0f * mean, 1.0f), ImVec2(0, 60));
   // GPU time per pass, from timestamp queries: the scene's render pass and the presenter's pass (the
   // frame's upload into the swapchain image and this overlay).
-  if (auto gpu = session.gpuMilliseconds())
+  if (auto gpu = session.frames().gpuMilliseconds())
     ImGui::Text("GPU render pass: %.3f ms", *gpu);
   else
     ImGui::TextDisabled("GPU render pass: no timestamps");
   if (auto present = session.presentMilliseconds()) ImGui::Text("GPU present pass: %.3f ms", *present);
   ImGui::Text("backend view (B): %s", backendViewName(session.backendView()));
-  if (session.backendView() != BackendView::Vulkan && session.cpuMilliseconds() > 0.0)
-    ImGui::Text("CPU reference: %.0f ms per frame", session.cpuMilliseconds());
-  if (session.backendView() == BackendView::Difference && session.difference())
-    ImGui::TextWrapped("Vulkan vs CPU: %s", formatDiffStats(*session.difference()).c_str());
-  ImGui::TextDisabled("%s", session.device().deviceName.c_str());
+  if (session.backendView() != BackendView::Vulkan && session.frames().cpuMilliseconds() > 0.0)
+    ImGui::Text("CPU reference: %.0f ms per frame", session.frames().cpuMilliseconds());
+  if (session.backendView() == BackendView::Difference && session.frames().difference())
+    ImGui::TextWrapped("Vulkan vs CPU: %s", formatDiffStats(*session.frames().difference()).c_str());
+  ImGui::TextDisabled("%s", session.frames().device().deviceName.c_str());
   if (!session.status().empty()) ImGui::TextWrapped("%s", session.status().c_str());
 }
 
@@ -191,7 +191,7 @@ void drawViewerPanels(ViewerSession& session, const FrameHistory& history) {
       edited |= drawAnimationPanel(session.clock());
     if (ImGui::CollapsingHeader("camera", ImGuiTreeNodeFlags_DefaultOpen)) drawCameraPanel(session);
     if (ImGui::CollapsingHeader("pipeline state"))
-      edited |= drawPipelineToggles(session.frameOptions(), session.device().sampleCounts);
+      edited |= drawPipelineToggles(session.frameOptions(), session.frames().device().sampleCounts);
     if (ImGui::CollapsingHeader("scene")) drawSceneTree(session.scene());
     if (ImGui::CollapsingHeader("materials")) {
       auto& materials = session.scene().materials;
