@@ -5,6 +5,7 @@
 // (box 1, triangle 2, lanczos3 6, in destination texels, as resize() measures them).
 #include "core/texture_image.h"
 
+#include "core/exr_check.h"
 #include "core/image_convert.h"
 #include "core/oiio_message.h"
 #include "core/png_check.h"
@@ -121,12 +122,24 @@ Result<void> checkPngSize(const PngHeader& h, const std::string& name, int maxDi
   return {};
 }
 
+// The same for an OpenEXR's dataWindow, checked before OpenEXR sizes its tables by it.
+Result<void> checkExrSize(const ExrHeader& h, const std::string& name, int maxDimension) {
+  if (h.width > maxDimension || h.height > maxDimension)
+    return loadError(name, std::to_string(h.width) + "x" + std::to_string(h.height) +
+                               " exceeds the maximum texture size " + std::to_string(maxDimension));
+  return {};
+}
+
 Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, int maxDimension) {
   // PNGs are checked before libpng sees them, which would print its own line for a broken one
   // (core/png_check.h); files of other formats go straight to OpenImageIO.
   auto png = checkPngFile(path);
   if (!png) return loadError(path, png.error().message);
   if (png->isPng) RTR_TRY(checkPngSize(png->header, path.string(), maxDimension));
+  // OpenEXR allocates what its header declares before reading it (core/exr_check.h).
+  auto exr = checkExrFile(path);
+  if (!exr) return loadError(path, exr.error().message);
+  if (exr->isExr) RTR_TRY(checkExrSize(exr->header, path.string(), maxDimension));
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);
@@ -156,6 +169,11 @@ Result<TextureImage> readMemory(const uint8_t* bytes, size_t size, const std::st
     auto png = checkPng(bytes, size);
     if (!png) return loadError(name, png.error().message);
     RTR_TRY(checkPngSize(*png, name, maxDimension));
+  }
+  if (isExr(bytes, size)) { // as for files (readTexture)
+    auto exr = checkExr(bytes, size);
+    if (!exr) return loadError(name, exr.error().message);
+    RTR_TRY(checkExrSize(*exr, name, maxDimension));
   }
   OIIO::Filesystem::IOMemReader proxy(bytes, size);
   void* proxyPointer = &proxy;

@@ -2,6 +2,7 @@
 
 #include "shader/glslang_process.h"
 #include "shader/glslang_reflection.h"
+#include "shader/loose_uniforms.h"
 
 #include <array>
 #include <cctype>
@@ -241,6 +242,12 @@ Compilation compileGlslDetailed(const std::string& source, const CompileOptions&
   if (!preamble) {
     fail(out, fileName, preamble.error().message);
     return out;
+  }
+  if (options.relaxedUniforms) { // glslang 12 crashes on this case under relaxed rules (loose_uniforms.h)
+    if (auto retype = findLooseUniformRetype(source, fileName)) {
+      out.errors.push_back(*retype);
+      return out;
+    }
   }
   const std::string glslangName = nameForGlslang(fileName);
   runGlslang(source, options, glslangName, *preamble, out);

@@ -37,6 +37,29 @@ TEST(RelaxedUniforms, LooseUniformsAreAnErrorWithoutTheOption) {
   EXPECT_EQ(c.errors.front().line, 3) << formatDiagnostics(c.errors);
 }
 
+// Found by the shadertoy fuzz harness (tests/fuzz/corpus/shadertoy/bug-uniform-retype.glsl): glslang 12
+// segfaults on a loose uniform redeclared with another type under relaxed rules; the compiler reports it.
+TEST(RelaxedUniforms, ARetypedLooseUniformIsAnErrorNotACrash) {
+  const char* retyped = R"(#version 450
+uniform vec4 amplitude; /* uniform vec3 amplitude; in a comment is not a declaration */
+layout(location = 0) out vec4 color;
+#define X uniform vec2 amplitude
+uniform Block { vec2 amplitude; } b;
+void main() { color = vec4(1.0); }
+  uniform highp vec3 other, amplitude[2];
+)";
+  Compilation c = compileGlslDetailed(retyped, relaxed());
+  ASSERT_EQ(c.errors.size(), 1u) << formatDiagnostics(c.errors);
+  EXPECT_EQ(
+      formatDiagnostic(c.errors[0]),
+      "loose.frag:7:29: error: 'amplitude' : loose uniform redeclared as vec3 (declared vec4 on line 2)");
+  EXPECT_TRUE(c.spirv.words.empty());
+  // The same type twice is left to glslang, which does not crash on it.
+  Compilation same =
+      compileGlslDetailed("#version 450\nuniform vec3 a;\nuniform vec3 a;\nvoid main() {}\n", relaxed());
+  for (const auto& e : same.errors) EXPECT_EQ(e.message.find("loose uniform redeclared"), std::string::npos);
+}
+
 TEST(RelaxedUniforms, LooseUniformsFormOneStd140BlockAtTheGivenBinding) {
   Compilation c = compileGlslDetailed(kLoose, relaxed());
   ASSERT_TRUE(c.ok()) << formatDiagnostics(c.errors);
