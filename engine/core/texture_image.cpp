@@ -5,6 +5,7 @@
 // (box 1, triangle 2, lanczos3 6, in destination texels, as resize() measures them).
 #include "core/texture_image.h"
 
+#include "core/bmp_check.h"
 #include "core/exr_check.h"
 #include "core/image_convert.h"
 #include "core/oiio_message.h"
@@ -140,6 +141,9 @@ Result<TextureImage> readTexture(const fs::path& path, ColorSpace colorSpace, in
   auto exr = checkExrFile(path);
   if (!exr) return loadError(path, exr.error().message);
   if (exr->isExr) RTR_TRY(checkExrSize(exr->header, path.string(), maxDimension));
+  // OpenImageIO's BMP reader faults on some header combinations (core/bmp_check.h).
+  auto bmp = checkBmpFile(path);
+  if (!bmp) return loadError(path, bmp.error().message);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1); // texel values as stored; no premultiplication on read
   auto in = OIIO::ImageInput::open(path.string(), &config);
@@ -174,6 +178,10 @@ Result<TextureImage> readMemory(const uint8_t* bytes, size_t size, const std::st
     auto exr = checkExr(bytes, size);
     if (!exr) return loadError(name, exr.error().message);
     RTR_TRY(checkExrSize(*exr, name, maxDimension));
+  }
+  if (isBmp(bytes, size)) {
+    auto bmp = checkBmp(bytes, size);
+    if (!bmp) return loadError(name, bmp.error().message);
   }
   OIIO::Filesystem::IOMemReader proxy(bytes, size);
   void* proxyPointer = &proxy;
