@@ -1,11 +1,18 @@
-# Tests mirror the engine's modules: one GoogleTest executable per folder, each test its own ctest entry.
-include(GoogleTest)
+# Tests mirror the engine's modules: one GoogleTest executable per folder. ctest runs one process per test
+# suite (tests/cmake/discover_suites.cmake), not one per test: a suite's fixtures, Vulkan contexts and
+# renderers are made once per process, and failures are still reported by suite in ctest and by test name in
+# the output and in the JUnit files under test-output/junit/.
 
 set(RTR_TEST_ENV
     "RTR_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "RTR_BUILD_DIR=${CMAKE_BINARY_DIR}"
     "RTR_SHARED_DIR=${RTR_SHARED_DIR}"
     "RTR_CLI=${CMAKE_BINARY_DIR}/rtr")
+# Suites with more tests than this are split into parts (round robin) so that no entry holds the run up.
+set(RTR_TESTS_PER_ENTRY 24 CACHE STRING "Largest number of tests one ctest entry runs")
+
+# Headers every test file includes, compiled once per test executable.
+set(RTR_TEST_PCH <gtest/gtest.h> <filesystem> <string> <vector> <memory> <optional> <functional> <map>)
 
 # Sanitizer build (RTR_SANITIZE, see the top CMakeLists.txt): the run-time options (halt on the first
 # report with exit code 99, leak detection, the suppressions) from tools/sanitizers/options.env, where
@@ -20,6 +27,10 @@ if(RTR_SANITIZE)
   endforeach()
 endif()
 
+# Every entry's environment, read by discover_suites.cmake.
+set(RTR_TEST_ENV_FILE ${CMAKE_CURRENT_BINARY_DIR}/test_environment.txt)
+file(WRITE ${RTR_TEST_ENV_FILE} "${RTR_TEST_ENV}")
+
 # rtr_add_test_folder(<folder> <libs...>): builds tests/<folder>/*_test.cpp into rtr_<folder>_tests.
 function(rtr_add_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -29,17 +40,21 @@ function(rtr_add_test_folder folder)
   set(target rtr_${folder}_tests)
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARGN} rtr_testsupport GTest::gtest GTest::gtest_main)
-  # Properties are set by a script that ctest runs after the discovery (the gtest include file, listed
-  # before it, defines ${target}_TESTS): gtest_discover_tests(PROPERTIES) flattens its arguments in CMake
-  # 3.25, so a list value such as ENVIRONMENT kept only its first entry and every property after it was lost.
-  # DISCOVERY_TIMEOUT: listing the tests took over the default 5 s on the loaded 2-core machine (6 s measured
-  # for rtr_core_tests at load 16), more in the sanitizer build; a timeout there fails every entry.
-  gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 TEST_PREFIX "${folder}."
-                       TEST_LIST ${target}_TESTS)
-  set(props ${CMAKE_CURRENT_BINARY_DIR}/${target}_properties.cmake)
-  file(WRITE ${props} "if(${target}_TESTS)\n  set_tests_properties(\${${target}_TESTS} PROPERTIES ENVIRONMENT "
-                      "[==[${RTR_TEST_ENV}]==] FIXTURES_REQUIRED report)\nendif()\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${props})
+  target_precompile_headers(${target} PRIVATE ${RTR_TEST_PCH})
+  set(entries ${CMAKE_CURRENT_BINARY_DIR}/${target}_entries.cmake)
+  add_custom_command(
+    TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${target}> -D PREFIX=${folder} -D OUT=${entries}
+            -D ENV_FILE=${RTR_TEST_ENV_FILE} -D MAX_PER_ENTRY=${RTR_TESTS_PER_ENTRY}
+            -D JUNIT_DIR=${CMAKE_BINARY_DIR}/test-output/junit -D COSTS=${CMAKE_CURRENT_SOURCE_DIR}/cmake/costs.txt
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/discover_suites.cmake
+    VERBATIM)
+  # ctest reads the entries of every built executable; one that is not built yet is a failing entry that says so.
+  set(include ${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake)
+  file(WRITE ${include}
+       "if(EXISTS [==[${entries}]==])\n  include([==[${entries}]==])\nelse()\n"
+       "  add_test([==[${folder}.NOT_BUILT]==] [==[${CMAKE_COMMAND}]==] -E false)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include})
 endfunction()
 
 file(GLOB RTR_TESTSUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)

@@ -50,10 +50,19 @@ ensure_runtime_dir() {
 }
 
 # --- build ----------------------------------------------------------------------------------
+# ccache (when installed) keeps rebuilds after a branch switch or a fresh clone short. base_dir makes
+# the cached commands independent of where the clone lives; RTR_NO_CCACHE=1 builds without it.
 ensure_build() {
+  local launcher=()
+  if [ -z "${RTR_NO_CCACHE:-}" ] && command -v ccache >/dev/null; then
+    export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
+    # The test executables use precompiled headers; ccache caches their users only with this sloppiness.
+    export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros}"
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
   if [ ! -f "$build/build.ninja" ]; then
     say "configuring (Release) in build/"
-    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
   fi
   say "building"
   cmake --build "$build" --parallel "$(nproc)"

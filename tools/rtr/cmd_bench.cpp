@@ -13,6 +13,7 @@
 #include "rawbench/raw_spheres.h"
 #include "scene/spheres_scene.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 

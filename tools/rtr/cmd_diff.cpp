@@ -6,6 +6,7 @@
 #include "core/image_compare.h"
 #include "core/image_io.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 

@@ -24,6 +24,7 @@
 #include "playground/shadertoy_source.h"
 #include "vk/context.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <sstream>

@@ -9,6 +9,7 @@
 #include "scene/animation.h"
 #include "scene/load.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -13,6 +13,7 @@
 #include "core/image_io.h"
 #include "scene/load.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 

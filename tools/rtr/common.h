@@ -5,9 +5,13 @@
 #include "gfx/pipeline_desc.h"
 #include "render/renderer.h"
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+// CLI11 is a large header-only library: only the files that declare options include it.
+namespace CLI {
+class App;
+}
 
 namespace rtr::cli {
 

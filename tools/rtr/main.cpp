@@ -6,6 +6,7 @@
 #include "cmd_view.h"
 #include "common.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 
 int main(int argc, char** argv) {
