@@ -244,7 +244,7 @@ Compilation compileGlslDetailed(const std::string& source, const CompileOptions&
     return out;
   }
   if (options.relaxedUniforms) { // glslang 12 crashes on this case under relaxed rules (loose_uniforms.h)
-    if (auto retype = findLooseUniformRetype(source, fileName)) {
+    if (auto retype = findLooseUniformRetype(options.preamble, source, fileName)) {
       out.errors.push_back(*retype);
       return out;
     }

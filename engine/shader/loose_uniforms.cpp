@@ -75,11 +75,11 @@ bool isPrecision(const std::string& t) {
          t == "noperspective";
 }
 
-} // namespace
+using Declared = std::map<std::string, std::pair<std::string, int>>; // name -> (type, line; 0: preamble)
 
-std::optional<Diagnostic> findLooseUniformRetype(const std::string& source, const std::string& fileName) {
-  const std::vector<Token> tokens = tokenize(source);
-  std::map<std::string, std::pair<std::string, int>> declared; // name -> (type, line)
+std::optional<Diagnostic> scan(const std::string& text, const std::string& fileName, bool preamble,
+                               Declared& declared) {
+  const std::vector<Token> tokens = tokenize(text);
   int depth = 0;
   for (size_t i = 0; i < tokens.size(); ++i) {
     const std::string& t = tokens[i].text;
@@ -103,18 +103,30 @@ std::optional<Diagnostic> findLooseUniformRetype(const std::string& source, cons
       if (nest == 0 && d.text == "=") expectName = false;
       if (!expectName || nest != 0 || !identStart(d.text[0])) continue;
       expectName = false;
-      auto [it, fresh] = declared.try_emplace(d.text, type, d.line);
-      if (!fresh && it->second.first != type)
+      auto [it, fresh] = declared.try_emplace(d.text, type, preamble ? 0 : d.line);
+      if (!fresh && it->second.first != type && !preamble)
         return Diagnostic{fileName,
                           d.line,
                           d.column,
                           "error",
                           "'" + d.text + "' : loose uniform redeclared as " + type + " (declared " +
-                              it->second.first + " on line " + std::to_string(it->second.second) + ")",
+                              it->second.first +
+                              (it->second.second == 0 ? std::string(" by the preamble")
+                                                      : " on line " + std::to_string(it->second.second)) +
+                              ")",
                           d.text};
     }
   }
   return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Diagnostic> findLooseUniformRetype(const std::string& preamble, const std::string& source,
+                                                 const std::string& fileName) {
+  Declared declared;
+  scan(preamble, fileName, true, declared);
+  return scan(source, fileName, false, declared);
 }
 
 } // namespace rtr::shader

@@ -17,7 +17,10 @@
 namespace rtr::shader {
 
 // The first loose uniform that redeclares an earlier one with another type, as an error located at the
-// redeclaration ("'a' : loose uniform redeclared as vec3 (declared vec4 on line 1)"), or nothing.
-std::optional<Diagnostic> findLooseUniformRetype(const std::string& source, const std::string& fileName);
+// redeclaration ("'a' : loose uniform redeclared as vec3 (declared vec4 on line 1)"), or nothing. The
+// preamble's declarations count too (a Shadertoy file's `uniform vec4 iChannel3;` meets the preamble's
+// sampler2D; found by the fuzzer as bug-uniform-retype-preamble.glsl).
+std::optional<Diagnostic> findLooseUniformRetype(const std::string& preamble, const std::string& source,
+                                                 const std::string& fileName);
 
 } // namespace rtr::shader

@@ -60,6 +60,18 @@ void main() { color = vec4(1.0); }
   for (const auto& e : same.errors) EXPECT_EQ(e.message.find("loose uniform redeclared"), std::string::npos);
 }
 
+// The same against the preamble's declarations (bug-uniform-retype-preamble.glsl: `uniform vec4 iChannel3;`).
+TEST(RelaxedUniforms, RetypingAPreambleUniformIsAnErrorNotACrash) {
+  CompileOptions o = relaxed();
+  o.preamble = "layout(set = 0, binding = 4) uniform sampler2D iChannel3;\n";
+  Compilation c = compileGlslDetailed("#version 450\nuniform vec4 iChannel3;\nvoid main() {}\n", o);
+  ASSERT_EQ(c.errors.size(), 1u) << formatDiagnostics(c.errors);
+  EXPECT_EQ(
+      formatDiagnostic(c.errors[0]),
+      "loose.frag:2:14: error: 'iChannel3' : loose uniform redeclared as vec4 (declared sampler2D by the "
+      "preamble)");
+}
+
 TEST(RelaxedUniforms, LooseUniformsFormOneStd140BlockAtTheGivenBinding) {
   Compilation c = compileGlslDetailed(kLoose, relaxed());
   ASSERT_TRUE(c.ok()) << formatDiagnostics(c.errors);
