@@ -79,7 +79,7 @@ asan_build="$root/build-asan"
 # CI's sanitizer step: the loaders' (tests/scene, tests/core), the reference's, the CLI's bad-input tests
 # and the fuzz corpus replays, selected by ctest name prefix (folder name + dot), and the one build target
 # (tests/CMakeLists.txt, rtr_sanitize_ci) that holds exactly the binaries they run.
-sanitize_ci_regex='^(scene|core|reference)\.|^cli\..*(BadInput|TextureInput)|^fuzz\.replay\.'
+sanitize_ci_regex='^(scene|core|reference)\.|^cli\..*(BadInput|TextureInput|DiffCli)|^fuzz\.replay\.'
 
 ensure_asan_build() { # $1: target to build
   if [ ! -f "$asan_build/build.ninja" ]; then
