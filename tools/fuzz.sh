@@ -122,8 +122,9 @@ merge() {
   # corpus to a few hundred files.
   "$build/fuzz/rtr_fuzz_$name" -merge=1 -use_counters=0 -rss_limit_mb=2048 -timeout=10 -max_len="$(max_len "$name")" \
     "$tmp" "$out" "$build/corpus/$name"
-  # Inputs that found bugs (bug-*) are kept whatever the merge says.
-  find "$out" -maxdepth 1 -type f ! -name 'bug-*' -delete
+  # Inputs that found bugs (bug-*) are kept whatever the merge says, and so are the files unit tests read
+  # (rgb8_bmp: tests/core/bmp_check_test.cpp).
+  find "$out" -maxdepth 1 -type f ! -name 'bug-*' ! -name 'rgb8_bmp' -delete
   cp -n "$tmp"/* "$out/" 2>/dev/null || true
   # libFuzzer names merged inputs by their SHA-1: drop the copies of the bug-* inputs.
   for f in "$out"/bug-*; do
