@@ -24,11 +24,11 @@ void removeTempDir() {
 } // namespace
 
 const fs::path& tempDir() {
-  static const fs::path dir = [] {
-    fs::path d = makeTempDir();
-    std::atexit(removeTempDir);
-    return d;
-  }();
+  static const fs::path dir = makeTempDir();
+  // Registered after `dir` is constructed, so it runs before `dir` is destroyed (exit runs handlers and
+  // static destructors in the reverse order of their registration).
+  static const bool registered = (std::atexit(removeTempDir), true);
+  (void)registered;
   return dir;
 }
 
