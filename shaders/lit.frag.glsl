@@ -30,7 +30,7 @@ void main() {
     if (kUnlit) {
       color = material.baseColor * vertexColor;
     } else {
-      vec3 n = normalize(vNormal);
+      vec3 n = normalizeOrZero(vNormal); // zero where a zero scale collapsed it
       if (kDoubleSided && !gl_FrontFacing) n = -n; // single-sided back faces are culled
       if (rtrHasTexture(kNormalSlot)) {
         vec2 uv = rtrSlotUv(kNormalSlot, vUV);

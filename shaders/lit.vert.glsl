@@ -32,7 +32,7 @@ void main() {
   if (kShadingFrequency == 1) {
     vec4 vertexColor = kVertexColor ? inColor : vec4(1.0);
     vColor = kUnlit ? material.baseColor * vertexColor
-                    : vec4(shadeAllLights(world.xyz, normalize(n), vertexColor.rgb), material.baseColor.a * vertexColor.a);
+                    : vec4(shadeAllLights(world.xyz, normalizeOrZero(n), vertexColor.rgb), material.baseColor.a * vertexColor.a);
   } else {
     vNormal = n;
     if (kVertexColor) vColor = inColor;

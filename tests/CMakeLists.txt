@@ -90,6 +90,8 @@ rtr_add_test_folder(cross rtr_render rtr_scene)
 rtr_add_test_folder(cli rtr_core rtr_oiio)
 rtr_add_test_folder(raster_rules rtr_vk rtr_shader rtr_reference)
 rtr_add_test_folder(playground rtr_playground rtr_testsupport_vk)
+# The GLSL interface blocks against their C++ mirrors (engine shaders, effects, the Shadertoy preamble).
+rtr_add_test_folder(interface rtr_shader rtr_gfx rtr_playground)
 rtr_add_test_folder(window rtr_app rtr_platform)
 rtr_add_test_folder(view rtr_app rtr_platform)
 

@@ -36,8 +36,9 @@ struct Vertex {
 static_assert(sizeof(Vertex) == 48 && offsetof(Vertex, normal) == 12 && offsetof(Vertex, color) == 24 &&
               offsetof(Vertex, uv0) == 40);
 
-// One record per instance: the model transform (note §2.3.1) and the normal matrix, the transpose of the
-// inverse of the model's upper 3x3 (note §4.1.7), stored as three vec4 columns (w unused).
+// One record per instance: the model transform (note §2.3.1) and the normal matrix of the model's upper
+// 3x3, core's normalMatrix (note §4.1.7: a positive multiple of M⁻ᵀ, sign(det)·cof(M) in general, finite
+// for a singular M), stored as three vec4 columns (w unused).
 struct InstanceData {
   glm::mat4 model{1.0f};    // locations 4..7 (columns)
   glm::vec4 normal[3] = {}; // locations 8..10 (columns, read as vec3)

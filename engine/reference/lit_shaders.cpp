@@ -113,10 +113,11 @@ void LitVertexStage::run(uint32_t vertexIndex, uint32_t instanceIndex, ClipVerte
   out.position = b_.frame->viewProj * world;
   if (b_.variant.shadingFrequency == 1) {
     const vec4 vertexColor = b_.variant.vertexColor ? in.color : vec4(1.0f);
-    const vec4 color = b_.variant.unlit
-                           ? b_.material.baseColor * vertexColor
-                           : vec4(shadeAllLights(b_, vec3(world), glm::normalize(n), vec3(vertexColor)),
-                                  b_.material.baseColor.a * vertexColor.a);
+    const vec4 color =
+        b_.variant.unlit
+            ? b_.material.baseColor * vertexColor
+            : vec4(shadeAllLights(b_, vec3(world), shading::normalizeOrZero(n), vec3(vertexColor)),
+                   b_.material.baseColor.a * vertexColor.a);
     put(out.varyings, kLitColor, color);
   } else {
     put(out.varyings, kLitNormal, n);
@@ -166,7 +167,7 @@ void LitFragmentStage::run(const FragmentQuad& quad, FragmentQuadOutput& out) co
   std::array<vec3, 4> normal{};
   if (k.shadingFrequency == 2 && !k.unlit)
     for (int i = 0; i < 4; ++i) { // helper pixels too: normal mapping differentiates across the quad
-      normal[i] = glm::normalize(get3(quad.varyings[i], kLitNormal));
+      normal[i] = shading::normalizeOrZero(get3(quad.varyings[i], kLitNormal));
       if (k.doubleSided && !quad.frontFacing) normal[i] = -normal[i]; // single-sided back faces are culled
     }
   QuadTexels texels;

@@ -45,20 +45,18 @@ void applyOverrides(const StateOverrides& o, gfx::PipelineDesc& desc) {
 gfx::InstanceData instanceRecord(const glm::mat4& model) {
   gfx::InstanceData o;
   o.model = model;
-  // Normals transform by the inverse transpose of the upper 3x3 (note §4.1.7).
-  const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(model)));
+  // Normals transform by core's normal matrix (note §4.1.7): sign(det)·cof(M), the transpose of the
+  // adjoint, a positive multiple of M⁻ᵀ that needs no inverse, so a singular model (a zero scale) gives
+  // finite normals (those it collapses become zero; the shaders shade a zero normal as unlit, no NaN).
+  const glm::mat3 n = normalMatrix(model).matrix;
   for (int c = 0; c < 3; ++c) o.normal[c] = glm::vec4(n[c], 0.0f);
   return o;
 }
 
-// True when the upper 3x3 is a rotation times a uniform scale (orthogonal columns of equal length): then
-// the normal matrix equals it up to scale, and the shader can skip it (the cheap case of §4.1.7).
+// True when the upper 3x3 is a rotation times a uniform scale (or a rotation): then the normal matrix is
+// the 3x3 itself up to a positive factor, and the shader can skip it (the cheap cases of §4.1.7).
 bool rotationWithUniformScale(const glm::mat4& m) {
-  const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
-  const float l0 = glm::dot(c0, c0), l1 = glm::dot(c1, c1), l2 = glm::dot(c2, c2);
-  const float tol = 1e-5f * std::max({l0, l1, l2});
-  return std::abs(l0 - l1) <= tol && std::abs(l0 - l2) <= tol && std::abs(glm::dot(c0, c1)) <= tol &&
-         std::abs(glm::dot(c0, c2)) <= tol && std::abs(glm::dot(c1, c2)) <= tol;
+  return normalMatrix(m).kind != NormalCase::General;
 }
 
 // The per-model constants of §5.5.1, with the shading library's own formulas.

@@ -23,6 +23,11 @@ vec3 blinnPhongDirectional(vec3 n, vec3 v, vec3 l, vec3 irradiance, vec3 Kd, vec
   return (Kd + Ks * pow(cosThetaH, m)) * irradiance * cosThetaI;
 }
 
+// normalize(v), or the zero vector when v is zero. A normal that a singular model matrix (a zero scale)
+// collapses has no direction, and normalize(0) is NaN (0 · inversesqrt(0)); a zero normal shades as if
+// facing no light (n·l = n·h = 0: ambient and emission only). Other vectors come out as normalize's.
+vec3 normalizeOrZero(vec3 v) { return dot(v, v) > 0.0f ? normalize(v) : vec3(0.0f); }
+
 // The view vector v: toward the eye for a perspective camera (eye.w = 1); for an orthographic camera the
 // eye is at infinity and eye.xyz is already the unit direction toward the viewer (eye.w = 0).
 vec3 viewVector(vec4 eye, vec3 worldPosition) {

@@ -76,7 +76,7 @@ vec3 rtrPerturbNormal(vec3 n, vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy, vec3
   vec3 B = dp2perp * duvdx.y + dp1perp * duvdy.y;
   float scale = inversesqrt(max(max(dot(T, T), dot(B, B)), 1e-30f));
   // glTF's normal textures are +y up while v grows downward: B points along -v.
-  return normalize(T * (t.x * scale) - B * (t.y * scale) + n * t.z);
+  return normalizeOrZero(T * (t.x * scale) - B * (t.y * scale) + n * t.z); // n = 0: zero, not NaN
 }
 
 #endif

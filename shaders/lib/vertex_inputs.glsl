@@ -13,7 +13,7 @@
 #include "skinning.glsl" // next to this file (on disk, and among the embedded lib/ files)
 
 layout(location = 4) in mat4 inModel;        // model -> world (note §2.3.1), locations 4..7
-layout(location = 8) in mat3 inNormalMatrix; // (M^-1)^T of the upper 3x3 (note §4.1.7), locations 8..10
+layout(location = 8) in mat3 inNormalMatrix; // core's normalMatrix (note §4.1.7, ∝ M⁻ᵀ), locations 8..10
 layout(location = 11) in uvec4 inJoints;     // JOINTS_0: up to four joints (indices into the skin's palette)
 layout(location = 12) in vec4 inWeights;     // WEIGHTS_0: their weights, summing to 1
 

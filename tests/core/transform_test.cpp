@@ -283,3 +283,46 @@ TEST(Transform, NormalMatrixRecognisesTheCheapCases) {
     EXPECT_EQ(rtr::normalMatrix(stretched).kind, rtr::NormalCase::General);
   }
 }
+
+// A singular model matrix (a zero scale: a glTF node animated to scale 0, a shape flattened into a decal)
+// has no inverse, and the inverse transpose is inf/NaN; the normal matrix the renderer uses (the adjoint's
+// transpose) stays finite and maps a normal n = t1 × t2 to (M t1) × (M t2), the flattened surface's normal
+// oriented by its transformed winding. Normals the matrix collapses (perpendicular to the zero axis)
+// become zero; a fully zero matrix gives the zero matrix.
+TEST(Transform, NormalMatrixOfASingularModelIsFiniteAndFollowsTheFlattenedSurface) {
+  std::mt19937 rng(kSeed);
+  auto finite = [](const glm::mat3& m) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r)
+        if (!std::isfinite(m[c][r])) return false;
+    return true;
+  };
+  int inverseNotFinite = 0;
+  for (int i = 0; i < kCases; ++i) {
+    glm::vec3 s(uniform(rng, 0.2f, 5), uniform(rng, 0.2f, 5), uniform(rng, 0.2f, 5));
+    if (i % 4 == 3) s.x = -s.x; // mirrored too
+    s[i % 3] = 0.0f;            // the collapsed axis
+    const glm::mat4 m = rtr::concat(
+        rtr::translation(vector(rng, 10)), rtr::rotationAxisClosed(unitVector(rng), uniform(rng, -kPi, kPi)),
+        i % 2 ? rtr::shearXY(uniform(rng, -1, 1), uniform(rng, -1, 1)) : glm::mat4(1.0f), rtr::scaling(s));
+    const rtr::NormalMatrix nm = rtr::normalMatrix(m);
+    ASSERT_TRUE(finite(nm.matrix)) << "case " << i;
+    EXPECT_EQ(nm.kind, rtr::NormalCase::General);
+    inverseNotFinite += !finite(glm::transpose(glm::inverse(upper(m))));
+    const glm::vec3 n = unitVector(rng);
+    const glm::vec3 t1 = glm::normalize(glm::cross(n, unitVector(rng))), t2 = glm::cross(n, t1);
+    const glm::vec3 mt1 = upper(m) * t1, mt2 = upper(m) * t2;
+    // A zero column makes det exactly 0, so no sign flip (and flipsWinding flips no winding).
+    EXPECT_EQ(glm::determinant(upper(m)), 0.0f) << "case " << i;
+    EXPECT_LT(maxAbsDiff(nm.matrix * n, glm::cross(mt1, mt2)),
+              2e-5f * (1.0f + glm::length(mt1) * glm::length(mt2)))
+        << "case " << i;
+    // A model-space normal perpendicular to the collapsed axis (the flattened rim's) becomes exactly zero.
+    glm::vec3 rim(0.0f);
+    rim[(i % 3 + 1) % 3] = 1.0f;
+    EXPECT_EQ(nm.matrix * rim, glm::vec3(0.0f)) << "case " << i;
+  }
+  EXPECT_GT(inverseNotFinite, 0) << "glm::inverse of a singular matrix is expected to be inf/NaN";
+  const rtr::NormalMatrix zero = rtr::normalMatrix(rtr::scaling(glm::vec3(0.0f)));
+  EXPECT_EQ(zero.matrix, glm::mat3(0.0f));
+}

@@ -9,6 +9,7 @@
 #include "cmd_bench.h"
 
 #include "bench_playground.h"
+#include "core/image_io.h"
 #include "frame_timer.h"
 #include "rawbench/raw_spheres.h"
 #include "scene/spheres_scene.h"
@@ -36,6 +37,13 @@ CLI::App* addBenchCommand(CLI::App& app, BenchArgs& args) {
   cmd->add_option("--samples", args.samples, "MSAA samples: 1 or 4")->capture_default_str();
   cmd->add_option("--frames", args.frames, "Timed frames")->capture_default_str();
   cmd->add_option("--warmup", args.warmup, "Untimed frames first")->capture_default_str();
+  cmd->add_option("--width", args.width, "spheres: frame width (the spec's is 1280)")->capture_default_str();
+  cmd->add_option("--height", args.height, "spheres: frame height (the spec's is 720)")
+      ->capture_default_str();
+  cmd->add_option("--png", args.png,
+                  "spheres: write the engine's benchmarked frame to this image (after timing)");
+  cmd->add_option("--raw-png", args.rawPng,
+                  "spheres --compare-raw: write the raw program's frame to this image (after timing)");
   cmd->add_flag("--compare-raw", args.compareRaw,
                 "Also time the raw-Vulkan program, alternating, and print the ratio");
   cmd->add_flag(
@@ -51,6 +59,50 @@ nlohmann::json summary(const FrameTimes& t) {
   return {{"median_ms", t.median()}, {"min_ms", t.min()}};
 }
 
+// The spheres options that need no device; an empty string when they are fine.
+std::string spheresArgsProblem(const BenchArgs& args) {
+  if (!args.file.empty()) return "spheres takes no file";
+  if (args.n != 8 && args.n != 16 && args.n != 32) return "--n must be 8, 16 or 32";
+  if (args.variant != "instanced" && args.variant != "draws")
+    return "--variant must be 'instanced' or 'draws'";
+  if (args.samples != 1 && args.samples != 4) return "--samples must be 1 or 4";
+  if (args.frames < 1 || args.warmup < 0) return "--frames must be >= 1 and --warmup >= 0";
+  if (args.width < 1 || args.height < 1 || args.width > 8192 || args.height > 8192)
+    return "--width and --height must be in 1..8192";
+  if (args.compareRaw && args.compareBackends)
+    return "--compare-raw and --compare-backends exclude each other";
+  if (!args.rawPng.empty() && !args.compareRaw) return "--raw-png needs --compare-raw";
+  if (!args.png.empty() && args.png == args.rawPng) return "--png and --raw-png name the same file";
+  for (const std::string& path : {args.png, args.rawPng})
+    if (!path.empty())
+      if (auto ok = checkWritableImagePath(path); !ok) return ok.error().message;
+  return "";
+}
+
+// --png / --raw-png: the frames as the timed loop left them (the raw program's bytes are its sRGB target's,
+// as the engine's are), written after the timing so that it measures nothing of this.
+// The paths were checked before rendering, so a failure here is a failed request (exit 1), not bad input.
+int writeBenchFrames(const BenchArgs& args, render::RecordedFrame& frame, rawbench::RawSpheres* raw) {
+  auto failed = [](const std::string& message) {
+    std::fprintf(stderr, "rtr bench: %s\n", message.c_str());
+    return kExitFailure;
+  };
+  if (!args.png.empty()) {
+    auto image = frame.readback();
+    if (!image) return failed("reading back the engine's frame: " + image.error().message);
+    if (auto w = writeImage(args.png, *image); !w) return failed(w.error().message);
+  }
+  if (!args.rawPng.empty() && raw) {
+    std::string error;
+    std::vector<uint8_t> bytes = raw->readbackRGBA8(&error);
+    if (bytes.empty()) return failed("reading back the raw program's frame: " + error);
+    Image image = Image::makeU8(args.width, args.height, true);
+    image.u8 = std::move(bytes);
+    if (auto w = writeImage(args.rawPng, image); !w) return failed(w.error().message);
+  }
+  return kExitOk;
+}
+
 } // namespace
 
 int runBench(const BenchArgs& args) {
@@ -58,14 +110,7 @@ int runBench(const BenchArgs& args) {
   if (args.scene == "play") return runBenchPlay(args);
   if (args.scene != "spheres")
     return badInput("bench", "unknown benchmark '" + args.scene + "' (known: spheres, reload, play)");
-  if (!args.file.empty()) return badInput("bench", "spheres takes no file");
-  if (args.n != 8 && args.n != 16 && args.n != 32) return badInput("bench", "--n must be 8, 16 or 32");
-  if (args.variant != "instanced" && args.variant != "draws")
-    return badInput("bench", "--variant must be 'instanced' or 'draws'");
-  if (args.samples != 1 && args.samples != 4) return badInput("bench", "--samples must be 1 or 4");
-  if (args.frames < 1 || args.warmup < 0) return badInput("bench", "--frames must be >= 1 and --warmup >= 0");
-  if (args.compareRaw && args.compareBackends)
-    return badInput("bench", "--compare-raw and --compare-backends exclude each other");
+  if (std::string problem = spheresArgsProblem(args); !problem.empty()) return badInput("bench", problem);
   auto options = rendererOptions(args.device);
   if (!options) return badInput("bench", options.error().message);
   if (args.device.threads > 0 && options->backend != render::Backend::Cpu && !args.compareBackends)
@@ -83,8 +128,8 @@ int runBench(const BenchArgs& args) {
 
   const scene::Scene scene = scene::makeSpheresScene(args.n);
   render::FrameOptions f;
-  f.width = 1280;
-  f.height = 720;
+  f.width = args.width;
+  f.height = args.height;
   f.samples = args.samples;
   f.drawPerObject = args.variant == "draws";
   auto frame = (*renderer)->record(scene, f);
@@ -109,6 +154,8 @@ int runBench(const BenchArgs& args) {
     c.n = args.n;
     c.variant = args.variant == "draws" ? rawbench::Variant::Draws : rawbench::Variant::Instanced;
     c.samples = args.samples;
+    c.width = args.width;
+    c.height = args.height;
     c.validate = args.device.validate;
     c.device = args.device.device;
     std::string error;
@@ -144,18 +191,22 @@ int runBench(const BenchArgs& args) {
     std::fprintf(stderr, "rtr bench: a frame failed%s%s\n", error.empty() ? "" : ": ", error.c_str());
     return kExitFailure;
   }
-  if (int rc = reportValidation("bench", **renderer); rc != kExitOk) return rc;
+  // The frames are written first, so that the readbacks' commands are under the validation checks too.
+  if (int rc = writeBenchFrames(args, **frame, raw.get()); rc != kExitOk) return rc;
   if (raw && raw->validationMessageCount() > 0) {
     std::fprintf(stderr, "rtr bench: failed: %d validation message(s) from the raw program\n",
                  raw->validationMessageCount());
     return kExitFailure;
   }
+  if (int rc = reportValidation("bench", **renderer); rc != kExitOk) return rc;
 
   const auto& dev = (*renderer)->device();
   nlohmann::json out = {{"scene", "spheres"},
                         {"n", args.n},
                         {"variant", args.variant},
                         {"samples", args.samples},
+                        {"width", args.width},
+                        {"height", args.height},
                         {"frames", args.frames},
                         {"warmup", args.warmup},
                         {"device", dev.deviceName},

@@ -13,8 +13,11 @@ struct BenchArgs {
   int samples = 1;
   int frames = 60;
   int warmup = 10;
+  int width = 1280, height = 720; // the spec's size; smaller ones for tests (the camera keeps fitting)
   bool compareRaw = false;
   bool compareBackends = false;
+  std::string png;    // --png: write the engine's benchmarked frame here
+  std::string rawPng; // --raw-png: write the raw program's frame here (with --compare-raw)
   DeviceArgs device;
 };
 
