@@ -12,10 +12,15 @@
 #include "core/oiio_message.h"
 #include "core/png_check.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <system_error>
 #include <unistd.h>
@@ -65,10 +70,26 @@ fs::path tempPathFor(const fs::path& path) {
   return path.has_parent_path() ? path.parent_path() / name : fs::path(name);
 }
 
+// `bytes` into `file` with every step checked: OpenImageIO's own file writers may not notice a write that
+// fails part-way (a full disk, a file-size limit) and leave a truncated file behind as a success.
+Result<void> writeBytes(const fs::path& file, const std::vector<unsigned char>& bytes) {
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) return makeFailure(std::strerror(errno));
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
+  const int writeErrno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed)
+    return makeFailure(std::string(std::strerror(wrote ? errno : writeErrno)) + " after " +
+                       std::to_string(bytes.size()) + " bytes were encoded");
+  return {};
+}
+
 // Writes `image` (already converted to the stored type) to `file`; returns OpenImageIO's message on failure.
+// Formats whose writer takes an IOProxy (PNG, EXR, TIFF, JPEG) are encoded in memory and written by
+// writeBytes; any other goes through OpenImageIO's file writer.
 Result<void> writeWithOiio(const fs::path& file, const Image& image) {
   auto out = OIIO::ImageOutput::create(file.string());
-  if (!out) return makeError(oiioOneLine(OIIO::geterror()));
+  if (!out) return makeFailure(oiioOneLine(OIIO::geterror()));
   const bool u8 = image.type == PixelType::U8;
   const TypeDesc type = u8 ? TypeDesc::UINT8 : TypeDesc::FLOAT;
   const int channels = out->supports("alpha") ? 4 : 3;
@@ -78,14 +99,18 @@ Result<void> writeWithOiio(const fs::path& file, const Image& image) {
   // Our values are stored values, not premultiplied: without this OpenImageIO divides colour by alpha
   // when writing PNG/TIFF (and multiplies on read), which changes the bytes of any non-opaque pixel.
   spec.attribute("oiio:UnassociatedAlpha", 1);
-  if (!out->open(file.string(), spec)) return makeError(oiioOneLine(out->geterror()));
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  const bool inMemory = out->supports("ioproxy") && out->set_ioproxy(&memory);
+  if (!out->open(file.string(), spec)) return makeFailure(oiioOneLine(out->geterror()));
   // Source pixels always have 4 channels; the x stride lets a 3-channel file skip alpha without a copy.
   const size_t texel = (u8 ? sizeof(uint8_t) : sizeof(float)) * 4;
   const void* data =
       u8 ? static_cast<const void*>(image.u8.data()) : static_cast<const void*>(image.f32.data());
   const bool wrote = out->write_image(type, data, OIIO::stride_t(texel));
   const bool closed = out->close();
-  if (!wrote || !closed) return makeError(oiioOneLine(out->geterror()));
+  if (!wrote || !closed) return makeFailure(oiioOneLine(out->geterror()));
+  if (inMemory) return writeBytes(file, encoded);
   return {};
 }
 
@@ -125,22 +150,28 @@ Result<void> writeImage(const fs::path& path, const Image& image) {
   if (image.empty() || !hasConsistentStorage(image))
     return writeError(path, "image is empty or its pixel buffer does not match " +
                                 std::to_string(image.width) + "x" + std::to_string(image.height));
+  // From here on the path was checked: a failure (the disk full mid-way, a quota, no memory for the
+  // converted copy) is a failed request, not bad input. The temporary file is removed either way.
   const fs::path temp = tempPathFor(path);
-  Result<void> written = makeError("");
+  Result<void> written = makeFailure("");
   try {
     written = writeWithOiio(temp, storedForm(image, findFormat(path)->storage));
+  } catch (const std::bad_alloc&) {
+    written = makeFailure("out of host memory (std::bad_alloc) for the " + std::to_string(image.width) + "x" +
+                          std::to_string(image.height) + " image");
   } catch (const std::exception& e) {
-    written = makeError(e.what());
+    written = makeFailure(e.what());
   }
   std::error_code ec;
   if (!written) {
     fs::remove(temp, ec);
-    return writeError(path, written.error().message);
+    return makeFailure(path.string() + ": cannot write: " + written.error().message);
   }
   fs::rename(temp, path, ec);
   if (ec) {
+    const std::string why = ec.message();
     fs::remove(temp, ec);
-    return writeError(path, "rename from temporary file failed: " + ec.message());
+    return makeFailure(path.string() + ": cannot write: rename from temporary file failed: " + why);
   }
   return {};
 }

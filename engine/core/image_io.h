@@ -9,6 +9,9 @@
 
 namespace rtr {
 
+// A path checkWritableImagePath refuses is bad input (ErrorTier::BadInput); a write that fails after that
+// (disk full or a file-size limit mid-way, no memory for the converted copy, the rename) is
+// ErrorTier::Failed. Either way no file is left at `path` or beside it.
 Result<void> writeImage(const std::filesystem::path& path, const Image& image);
 
 // Reads any format OpenImageIO knows into RGBA (missing channels: G=B=R for grey, A=1).

@@ -1,20 +1,41 @@
 #pragma once
-// Expected failures (a bad file, an unsupported format, no device) travel as Result values that carry
-// one human-readable line. The CLI prints that line and exits 2; nothing user-supplied reaches an assert.
-// Vulkan-call failures are a different tier (vk/check.h); expected states are enums where they occur.
+// Expected failures travel as Result values that carry one human-readable line and their tier:
+//   ErrorTier::BadInput  the request itself is wrong (a bad file, option, shader, an unsupported format,
+//                        no usable device). The default: makeError(). The CLI exits 2.
+//   ErrorTier::Failed    a valid request the device or host could not satisfy (out of device or host
+//                        memory, an allocation over the device's limits, a lost device, a write that
+//                        failed mid-way). makeFailure(). The CLI exits 1.
+// The CLI prints "rtr <command>: <message>" and maps the tier to the exit code; it never guesses.
+// Nothing user-supplied reaches an assert. Vulkan calls that can fail only through a bug abort instead
+// (vk/check.h); expected states are enums where they occur.
 #include <string>
 #include <utility>
 #include <variant>
 
 namespace rtr {
 
+enum class ErrorTier : unsigned char {
+  BadInput, // the request is wrong: fix the input (exit 2)
+  Failed,   // the request is valid but could not be satisfied here and now (exit 1)
+};
+
 struct Error {
   std::string
       message; // one line; starts with "file:line:column: " or "file: $.json.path: " when a file is involved
+  ErrorTier tier = ErrorTier::BadInput;
+
+  bool failedRequest() const { return tier == ErrorTier::Failed; }
+  // The same error (same tier) with `context` put in front of its message, e.g. "texture 'x': ".
+  Error prefixed(const std::string& context) const { return Error{context + message, tier}; }
 };
 
+// Bad input (the default tier).
 inline Error makeError(std::string message) {
-  return Error{std::move(message)};
+  return Error{std::move(message), ErrorTier::BadInput};
+}
+// A valid request that the device or host cannot satisfy.
+inline Error makeFailure(std::string message) {
+  return Error{std::move(message), ErrorTier::Failed};
 }
 
 template <class T>

@@ -2,6 +2,7 @@
 
 #include "platform/presenter.h"
 #include "platform/window.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 
 #include <algorithm>
@@ -14,8 +15,9 @@
 namespace rtr::platform {
 namespace {
 
-// The Vulkan backend reports results through this hook; a failure there is a bug or device loss
-// (tier (a) of vk/check.h), never user input.
+// The Vulkan backend reports results through this hook and carries on after it, so a failure cannot be
+// returned: it aborts with the call named (tier (a) of vk/check.h). Limit: that includes the backend's
+// own allocations (font atlas, growing vertex buffers), which the allocation seam does not count.
 void checkImGuiVk(VkResult r) {
   if (r < 0) vk::fatalVkError("ImGui Vulkan backend", r, __FILE__, __LINE__);
 }
@@ -38,8 +40,8 @@ Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(const vk::Context& ctx, W
   pci.maxSets = 16;
   pci.poolSizeCount = 1;
   pci.pPoolSizes = &size;
-  RTR_TRY(vk::vkTry(vkCreateDescriptorPool(ctx.device(), &pci, nullptr, &layer->pool_),
-                    "vkCreateDescriptorPool"));
+  RTR_TRY(vk::vkAlloc("vkCreateDescriptorPool", "the overlay's descriptor pool",
+                      [&] { return vkCreateDescriptorPool(ctx.device(), &pci, nullptr, &layer->pool_); }));
   ctx.name(VK_OBJECT_TYPE_DESCRIPTOR_POOL, layer->pool_, "imgui descriptors");
 
   IMGUI_CHECKVERSION();
@@ -72,8 +74,10 @@ Result<std::unique_ptr<ImGuiLayer>> ImGuiLayer::create(const vk::Context& ctx, W
     return makeError("ImGui Vulkan backend failed to start");
   layer->vulkanBackend_ = true;
   bool fonts = false;
-  ctx.submitNow([&](VkCommandBuffer cmd) { fonts = ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+  auto uploaded =
+      ctx.submitNow([&](VkCommandBuffer cmd) { fonts = ImGui_ImplVulkan_CreateFontsTexture(cmd); });
   ImGui_ImplVulkan_DestroyFontUploadObjects();
+  if (!uploaded) return uploaded.error();
   if (!fonts) return makeError("ImGui font atlas upload failed");
   return layer;
 }

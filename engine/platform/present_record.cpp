@@ -1,6 +1,7 @@
 #include "platform/present_record.h"
 
 #include "core/image_convert.h"
+#include "vk/allocation.h"
 #include "vk/barriers.h"
 #include "vk/check.h"
 
@@ -23,13 +24,17 @@ constexpr VkAccessFlags2 kColorRW =
 
 } // namespace
 
-void fillStaging(const vk::Context& ctx, const rtr::Image& frame, VkFormat format,
-                 vk::UniqueBuffer& staging) {
-  if (frame.empty()) return;
+Result<void> fillStaging(const vk::Context& ctx, const rtr::Image& frame, VkFormat format,
+                         vk::UniqueBuffer& staging) {
+  if (frame.empty()) return {};
   const VkDeviceSize size = VkDeviceSize(frame.width) * VkDeviceSize(frame.height) * 4;
-  if (!staging || staging->size < size)
-    staging =
+  if (!staging || staging->size < size) {
+    staging.reset();
+    auto made =
         vk::makeBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, /*hostVisible=*/true, "present staging");
+    if (!made) return made.error();
+    staging = std::move(*made);
+  }
   auto* out = static_cast<uint8_t*>(staging->mapped);
   const size_t n = size_t(size);
   const int r = bgra(format) ? 2 : 0, b = bgra(format) ? 0 : 2;
@@ -46,13 +51,18 @@ void fillStaging(const vk::Context& ctx, const rtr::Image& frame, VkFormat forma
       out[i + 3] = quantizeUnorm8(frame.f32[i + 3]);
     }
   }
+  return {};
 }
 
-void ensureReadback(const vk::Context& ctx, VkExtent2D extent, vk::UniqueBuffer& readback) {
+Result<void> ensureReadback(const vk::Context& ctx, VkExtent2D extent, vk::UniqueBuffer& readback) {
   const VkDeviceSize size = VkDeviceSize(extent.width) * extent.height * 4;
-  if (!readback || readback->size < size)
-    readback = vk::makeBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*hostVisible=*/true,
-                              "screenshot readback");
+  if (readback && readback->size >= size) return {};
+  readback.reset();
+  auto made = vk::makeBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, /*hostVisible=*/true,
+                             "screenshot readback");
+  if (!made) return made.error();
+  readback = std::move(*made);
+  return {};
 }
 
 // The whole swapchain image (in TRANSFER_SRC_OPTIMAL) into `readback`, visible to the host after the wait.
@@ -64,14 +74,14 @@ static void copyToReadback(VkCommandBuffer cmd, const PresentTarget& t, const vk
   vk::hostReadBarrier(cmd);
 }
 
-void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image& frame,
-                   const vk::UniqueBuffer& staging, const vk::UniqueBuffer* readback, ImDrawData* overlay,
-                   bool readbackAfterOverlay, VkQueryPool timestamps) {
+Result<void> recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image& frame,
+                           const vk::UniqueBuffer& staging, const vk::UniqueBuffer* readback,
+                           ImDrawData* overlay, bool readbackAfterOverlay, VkQueryPool timestamps) {
   const vk::UniqueBuffer* before = readbackAfterOverlay ? nullptr : readback;
   const vk::UniqueBuffer* after = readbackAfterOverlay ? readback : nullptr;
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  RTR_TRY(vk::allocTry(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer", "the present commands"));
   if (timestamps) {
     vkCmdResetQueryPool(cmd, timestamps, 0, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps, 0);
@@ -123,7 +133,7 @@ void recordPresent(VkCommandBuffer cmd, const PresentTarget& t, const rtr::Image
                      kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
   }
   if (timestamps) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps, 1);
-  RTR_VK_CHECK(vkEndCommandBuffer(cmd));
+  return vk::allocTry(vkEndCommandBuffer(cmd), "vkEndCommandBuffer", "the present commands");
 }
 
 rtr::Image readCapture(const vk::UniqueBuffer& readback, VkExtent2D extent, VkFormat format, bool srgb) {

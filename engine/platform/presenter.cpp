@@ -3,6 +3,7 @@
 #include "core/image_convert.h"
 #include "platform/present_record.h"
 #include "platform/window.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 #include "vk/resources.h"
 #include "vk/swapchain.h"
@@ -30,7 +31,7 @@ VkPresentModeKHR toVk(PresentMode m) {
 // Load the uploaded frame, draw the overlay, leave the image ready to present. The frame was written by
 // transfers recorded before the pass with an explicit barrier into COLOR_ATTACHMENT_OPTIMAL, so the pass
 // starts in that layout and needs no transition of its own at the start.
-VkRenderPass createOverlayPass(const vk::Context& ctx, VkFormat format) {
+Result<VkRenderPass> createOverlayPass(const vk::Context& ctx, VkFormat format) {
   VkAttachmentDescription att{};
   att.format = format;
   att.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -64,7 +65,8 @@ VkRenderPass createOverlayPass(const vk::Context& ctx, VkFormat format) {
   ci.dependencyCount = 2;
   ci.pDependencies = deps;
   VkRenderPass pass = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateRenderPass(ctx.device(), &ci, nullptr, &pass));
+  RTR_TRY(vk::vkAlloc("vkCreateRenderPass", "the overlay render pass",
+                      [&] { return vkCreateRenderPass(ctx.device(), &ci, nullptr, &pass); }));
   ctx.name(VK_OBJECT_TYPE_RENDER_PASS, pass, "overlay pass");
   return pass;
 }
@@ -140,7 +142,7 @@ void Presenter::Impl::destroyFramebuffers() {
 // A new swapchain at the window's current size (the old one is handed over as oldSwapchain and destroyed
 // once the queue is idle). Nothing is created while the window is minimised.
 Result<void> Presenter::Impl::recreate() {
-  RTR_VK_CHECK(vkQueueWaitIdle(ctx.queue()));
+  RTR_TRY(vk::allocTry(vkQueueWaitIdle(ctx.queue()), "vkQueueWaitIdle", "the swapchain's recreation"));
   auto zero = vk::Swapchain::zeroExtent(ctx, surface);
   if (!zero) return zero.error();
   if (*zero) return {};
@@ -157,7 +159,11 @@ Result<void> Presenter::Impl::recreate() {
   if (!next) return next.error();
   destroyFramebuffers();
   swapchain = std::move(*next);
-  if (!pass) pass = createOverlayPass(ctx, swapchain->format());
+  if (!pass) {
+    auto made = createOverlayPass(ctx, swapchain->format());
+    if (!made) return made.error();
+    pass = *made;
+  }
   for (uint32_t i = 0; i < swapchain->imageCount(); ++i) {
     VkImageView view = swapchain->view(i);
     VkFramebufferCreateInfo ci = {VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
@@ -168,13 +174,15 @@ Result<void> Presenter::Impl::recreate() {
     ci.height = swapchain->extent().height;
     ci.layers = 1;
     VkFramebuffer framebuffer = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreateFramebuffer(ctx.device(), &ci, nullptr, &framebuffer));
+    RTR_TRY(vk::vkAlloc("vkCreateFramebuffer", "swapchain framebuffer " + std::to_string(i),
+                        [&] { return vkCreateFramebuffer(ctx.device(), &ci, nullptr, &framebuffer); }));
     framebuffers.push_back(framebuffer);
   }
   while (renderFinished.size() < swapchain->imageCount()) {
     VkSemaphoreCreateInfo ci = {VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VkSemaphore s = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreateSemaphore(ctx.device(), &ci, nullptr, &s));
+    RTR_TRY(vk::vkAlloc("vkCreateSemaphore", "a render-finished semaphore",
+                        [&] { return vkCreateSemaphore(ctx.device(), &ci, nullptr, &s); }));
     ctx.name(VK_OBJECT_TYPE_SEMAPHORE, s, "render finished " + std::to_string(renderFinished.size()));
     renderFinished.push_back(s);
   }
@@ -208,25 +216,31 @@ Result<std::unique_ptr<Presenter>> Presenter::create(const vk::Context& ctx, Win
   VkCommandPoolCreateInfo pci = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = ctx.queueFamily();
-  RTR_VK_CHECK(vkCreateCommandPool(ctx.device(), &pci, nullptr, &impl->pool));
+  RTR_TRY(vk::vkAlloc("vkCreateCommandPool", "the present command pool",
+                      [&] { return vkCreateCommandPool(ctx.device(), &pci, nullptr, &impl->pool); }));
   impl->frames.resize(size_t(info.framesInFlight));
   for (size_t i = 0; i < impl->frames.size(); ++i) {
     auto& f = impl->frames[i];
     VkFenceCreateInfo fci = {VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-    RTR_VK_CHECK(vkCreateFence(ctx.device(), &fci, nullptr, &f.fence));
+    RTR_TRY(vk::vkAlloc("vkCreateFence", "present fence " + std::to_string(i),
+                        [&] { return vkCreateFence(ctx.device(), &fci, nullptr, &f.fence); }));
     VkSemaphoreCreateInfo sci = {VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    RTR_VK_CHECK(vkCreateSemaphore(ctx.device(), &sci, nullptr, &f.acquired));
+    RTR_TRY(vk::vkAlloc("vkCreateSemaphore", "image-acquired semaphore " + std::to_string(i),
+                        [&] { return vkCreateSemaphore(ctx.device(), &sci, nullptr, &f.acquired); }));
     VkCommandBufferAllocateInfo ai = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = impl->pool;
     ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     ai.commandBufferCount = 1;
-    RTR_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &ai, &f.cmd));
+    RTR_TRY(vk::vkAlloc("vkAllocateCommandBuffers", "present commands " + std::to_string(i),
+                        [&] { return vkAllocateCommandBuffers(ctx.device(), &ai, &f.cmd); }));
     const std::string n = std::to_string(i);
     ctx.name(VK_OBJECT_TYPE_FENCE, f.fence, "present fence " + n);
     ctx.name(VK_OBJECT_TYPE_SEMAPHORE, f.acquired, "image acquired " + n);
     ctx.name(VK_OBJECT_TYPE_COMMAND_BUFFER, f.cmd, "present commands " + n);
-    f.timestamps = vk::makeTimestampPool(ctx, 2, "present timestamps " + n, impl->timestampBits);
+    auto timestamps = vk::makeTimestampPool(ctx, 2, "present timestamps " + n, impl->timestampBits);
+    if (!timestamps) return timestamps.error();
+    f.timestamps = std::move(*timestamps);
   }
   return std::unique_ptr<Presenter>(new Presenter(std::move(impl)));
 }
@@ -264,7 +278,12 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
   if (!m.swapchain) return rtr::Image{};
 
   Impl::Frame& f = m.frames[m.frameIndex];
-  RTR_VK_CHECK(vkWaitForFences(m.ctx.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
+  RTR_TRY(vk::allocTry(vkWaitForFences(m.ctx.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences",
+                       "the previous present"));
+  // The slot's buffers are free now; fill (and grow) them before an image is acquired, so a failure here
+  // leaves no acquired image behind. The format survives recreation; a new extent is handled below.
+  RTR_TRY(fillStaging(m.ctx, frame, m.swapchain->format(), f.staging));
+  if (capture) RTR_TRY(ensureReadback(m.ctx, m.swapchain->extent(), f.readback));
   if (f.stamped) { // this frame slot's previous submission is done: its pass time is known
     uint64_t ticks[2] = {};
     if (vkGetQueryPoolResults(m.ctx.device(), f.timestamps.get(), 0, 2, sizeof ticks, ticks, sizeof ticks[0],
@@ -288,16 +307,16 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
   if (acquired == VK_ERROR_OUT_OF_DATE_KHR) return rtr::Image{}; // the window keeps changing: next frame
   RTR_TRY(vk::vkTry(acquired, "vkAcquireNextImageKHR"));
   if (acquired == VK_SUBOPTIMAL_KHR) m.outOfDate = true;
-  RTR_VK_CHECK(vkResetFences(m.ctx.device(), 1, &f.fence));
 
   const VkExtent2D extent = m.swapchain->extent();
   PresentTarget target{m.swapchain->image(imageIndex), m.framebuffers[imageIndex], m.pass, extent,
                        m.swapchain->format()};
-  fillStaging(m.ctx, frame, target.format, f.staging);
-  if (capture) ensureReadback(m.ctx, extent, f.readback);
-  RTR_VK_CHECK(vkResetCommandBuffer(f.cmd, 0));
-  recordPresent(f.cmd, target, frame, f.staging, capture ? &f.readback : nullptr, overlay, captureOverlay_,
-                f.timestamps ? f.timestamps.get() : VK_NULL_HANDLE);
+  if (capture) RTR_TRY(ensureReadback(m.ctx, extent, f.readback)); // grown when recreated bigger
+  RTR_TRY(vk::allocTry(vkResetCommandBuffer(f.cmd, 0), "vkResetCommandBuffer", "the present commands"));
+  RTR_TRY(recordPresent(f.cmd, target, frame, f.staging, capture ? &f.readback : nullptr, overlay,
+                        captureOverlay_, f.timestamps ? f.timestamps.get() : VK_NULL_HANDLE));
+  // Reset only once nothing can fail before the submit that signals it again (the next wait needs that).
+  RTR_TRY(vk::allocTry(vkResetFences(m.ctx.device(), 1, &f.fence), "vkResetFences", "the present fence"));
   f.stamped = bool(f.timestamps);
 
   VkSemaphoreSubmitInfo wait = {VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
@@ -315,7 +334,8 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
   submit.pCommandBufferInfos = &cmdInfo;
   submit.signalSemaphoreInfoCount = 1;
   submit.pSignalSemaphoreInfos = &signal;
-  RTR_VK_CHECK(vkQueueSubmit2(m.ctx.queue(), 1, &submit, f.fence));
+  RTR_TRY(vk::vkAlloc("vkQueueSubmit2", "the present submission",
+                      [&] { return vkQueueSubmit2(m.ctx.queue(), 1, &submit, f.fence); }));
 
   VkSwapchainKHR sc = m.swapchain->handle();
   VkPresentInfoKHR pi = {VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
@@ -332,7 +352,8 @@ Result<rtr::Image> Presenter::present(const rtr::Image& frame, ImDrawData* overl
   m.frameIndex = (m.frameIndex + 1) % uint32_t(m.frames.size());
 
   if (!capture) return rtr::Image{};
-  RTR_VK_CHECK(vkWaitForFences(m.ctx.device(), 1, &f.fence, VK_TRUE, UINT64_MAX));
+  RTR_TRY(vk::allocTry(vkWaitForFences(m.ctx.device(), 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences",
+                       "the screenshot copy"));
   const bool srgb = frame.type == PixelType::U8 && frame.srgb;
   return readCapture(f.readback, extent, target.format, srgb);
 }

@@ -15,8 +15,9 @@ Result<void> runHeadless(const vk::Context& ctx, std::span<const uint32_t> fragm
   if (!pass) return pass.error();
   for (int i = 0; i < clock.frames; ++i) {
     const bool wanted = everyFrame || i == clock.frames - 1;
-    rtr::Image image = (*pass)->render(inputsForFrame(clock, i), wanted);
-    if (wanted) RTR_TRY(sink(i, image));
+    auto image = (*pass)->render(inputsForFrame(clock, i), wanted);
+    if (!image) return image.error();
+    if (wanted) RTR_TRY(sink(i, *image));
   }
   return {};
 }
@@ -26,8 +27,9 @@ Result<void> runHeadless(Multipass& program, const HeadlessClock& clock, bool ev
   RTR_TRY(check(clock));
   for (int i = 0; i < clock.frames; ++i) {
     const bool wanted = everyFrame || i == clock.frames - 1;
-    rtr::Image image = program.render(inputsForFrame(clock, i), wanted, userUniforms);
-    if (wanted) RTR_TRY(sink(i, image));
+    auto image = program.render(inputsForFrame(clock, i), wanted, userUniforms);
+    if (!image) return image.error();
+    if (wanted) RTR_TRY(sink(i, *image));
   }
   return {};
 }

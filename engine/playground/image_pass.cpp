@@ -19,12 +19,12 @@ Result<std::unique_ptr<ImagePass>> ImagePass::create(const vk::Context& ctx, con
 
 ImagePass::~ImagePass() = default;
 
-rtr::Image ImagePass::render(const ShadertoyInputs& inputs, bool readback) {
+Result<rtr::Image> ImagePass::render(const ShadertoyInputs& inputs, bool readback) {
   return multipass_->render(inputs, readback);
 }
 
-rtr::Image ImagePass::render(const ShadertoyInputs& inputs, std::span<const std::byte> userUniforms,
-                             bool readback) {
+Result<rtr::Image> ImagePass::render(const ShadertoyInputs& inputs, std::span<const std::byte> userUniforms,
+                                     bool readback) {
   std::span<const std::byte> perPass[kPassCount];
   perPass[kImagePass] = userUniforms;
   return multipass_->render(inputs, readback, perPass);

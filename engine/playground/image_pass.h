@@ -39,9 +39,11 @@ public:
 
   // Renders one frame with `inputs` (iChannelResolution is overwritten with the bound channels' sizes)
   // and waits for it; with `readback` the frame is copied out and returned, else the Image is empty.
-  rtr::Image render(const ShadertoyInputs& inputs, bool readback);
+  // Out of memory and a lost device are ErrorTier::Failed errors.
+  Result<rtr::Image> render(const ShadertoyInputs& inputs, bool readback);
   // The same with the user-uniform block's bytes (UserUniforms::pack(); may be empty: zeros).
-  rtr::Image render(const ShadertoyInputs& inputs, std::span<const std::byte> userUniforms, bool readback);
+  Result<rtr::Image> render(const ShadertoyInputs& inputs, std::span<const std::byte> userUniforms,
+                            bool readback);
 
 private:
   ImagePass() = default;

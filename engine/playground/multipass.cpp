@@ -71,7 +71,7 @@ Result<std::unique_ptr<Multipass>> Multipass::create(const vk::Context& ctx, con
     m->passes_[p] = std::move(*pass);
   }
   RTR_TRY(m->bindChannels(program));
-  m->restart();
+  RTR_TRY(m->restart());
   return m;
 }
 
@@ -89,14 +89,17 @@ Result<void> Multipass::createResources(const MultipassProgram& program) {
     if (!present_[b]) continue;
     if (!supports(ctx_, kBufferFormat, bufferUsage))
       return makeError("multipass: this device cannot render into and sample R32G32B32A32_SFLOAT images");
-    for (int i = 0; i < 2; ++i)
-      buffers_[b][i] = vk::makeImage(ctx_,
-                                     {kBufferFormat,
-                                      {info_.width, info_.height},
-                                      VK_SAMPLE_COUNT_1_BIT,
-                                      bufferUsage,
-                                      VK_IMAGE_ASPECT_COLOR_BIT},
-                                     std::string("shadertoy ") + passName(b) + " image " + std::to_string(i));
+    for (int i = 0; i < 2; ++i) {
+      auto image = vk::makeImage(ctx_,
+                                 {kBufferFormat,
+                                  {info_.width, info_.height},
+                                  VK_SAMPLE_COUNT_1_BIT,
+                                  bufferUsage,
+                                  VK_IMAGE_ASPECT_COLOR_BIT},
+                                 std::string("shadertoy ") + passName(b) + " image " + std::to_string(i));
+      if (!image) return image.error();
+      buffers_[b][i] = std::move(*image);
+    }
   }
   std::map<const TextureImage*, size_t> uploaded;
   for (int p = 0; p < kPassCount; ++p)
@@ -113,16 +116,19 @@ Result<void> Multipass::createResources(const MultipassProgram& program) {
       textures_.push_back(std::move(*t));
     }
   if (usesKeyboard_) {
-    keyboardImage_ = vk::makeImage(ctx_,
-                                   {VK_FORMAT_R8G8B8A8_UNORM,
-                                    {uint32_t(KeyboardTexture::kWidth), uint32_t(KeyboardTexture::kHeight)},
-                                    VK_SAMPLE_COUNT_1_BIT,
-                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                    VK_IMAGE_ASPECT_COLOR_BIT},
-                                   "shadertoy keyboard");
-    keyboardStaging_ =
-        vk::makeBuffer(ctx_, VkDeviceSize(KeyboardTexture::kWidth) * KeyboardTexture::kHeight * 4,
-                       VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, "shadertoy keyboard staging");
+    auto keyboard = vk::makeImage(ctx_,
+                                  {VK_FORMAT_R8G8B8A8_UNORM,
+                                   {uint32_t(KeyboardTexture::kWidth), uint32_t(KeyboardTexture::kHeight)},
+                                   VK_SAMPLE_COUNT_1_BIT,
+                                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                   VK_IMAGE_ASPECT_COLOR_BIT},
+                                  "shadertoy keyboard");
+    if (!keyboard) return keyboard.error();
+    keyboardImage_ = std::move(*keyboard);
+    auto staging = vk::makeBuffer(ctx_, VkDeviceSize(KeyboardTexture::kWidth) * KeyboardTexture::kHeight * 4,
+                                  VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, "shadertoy keyboard staging");
+    if (!staging) return staging.error();
+    keyboardStaging_ = std::move(*staging);
   }
   // Sizes for iChannelResolution, per pass and channel.
   for (int p = 0; p < kPassCount; ++p)
@@ -178,17 +184,18 @@ Result<void> Multipass::bindChannels(const MultipassProgram& program) {
   return {};
 }
 
-void Multipass::restart() {
+Result<void> Multipass::restart() {
   frame_ = 0;
   keyboard_.reset();
-  ctx_.submitNow([&](VkCommandBuffer cmd) {
+  RTR_TRY(ctx_.submitNow([&](VkCommandBuffer cmd) {
     for (auto& pair : buffers_)
       for (auto& image : pair)
         if (image) recordClear(cmd, image->image);
     if (keyboardImage_ && !cleared_) recordClear(cmd, keyboardImage_->image);
-  });
+  }));
   cleared_ = true;
   keyboardUploaded_ = ~uint64_t(0);
+  return {};
 }
 
 void Multipass::recordKeyboardUpload(VkCommandBuffer cmd) {
@@ -236,8 +243,8 @@ void Multipass::recordBuffer(VkCommandBuffer cmd, int b, int parity) const {
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment, kSampled);
 }
 
-rtr::Image Multipass::render(const ShadertoyInputs& inputs, bool readback,
-                             std::span<const std::span<const std::byte>> userUniforms) {
+Result<rtr::Image> Multipass::render(const ShadertoyInputs& inputs, bool readback,
+                                     std::span<const std::span<const std::byte>> userUniforms) {
   const int parity = int(frame_ & 1);
   for (int p = 0; p < kPassCount; ++p) {
     if (!present_[p]) continue;
@@ -246,7 +253,7 @@ rtr::Image Multipass::render(const ShadertoyInputs& inputs, bool readback,
     passes_[p]->setUniforms(packBlock(in),
                             size_t(p) < userUniforms.size() ? userUniforms[p] : std::span<const std::byte>{});
   }
-  ctx_.submitNow([&](VkCommandBuffer cmd) {
+  RTR_TRY(ctx_.submitNow([&](VkCommandBuffer cmd) {
     if (usesKeyboard_ && keyboard_.generation() != keyboardUploaded_) recordKeyboardUpload(cmd);
     for (int b = 0; b < kBufferCount; ++b)
       if (present_[b]) recordBuffer(cmd, b, parity);
@@ -254,7 +261,7 @@ rtr::Image Multipass::render(const ShadertoyInputs& inputs, bool readback,
     passes_[kImagePass]->record(cmd, parity);
     target_.end(cmd);
     if (readback) target_.recordReadback(cmd);
-  });
+  }));
   ++frame_;
   return readback ? target_.readback() : rtr::Image{};
 }

@@ -56,11 +56,12 @@ public:
 
   // Runs every pass once with `inputs` (iChannelResolution is set per pass) and the user-uniform bytes of
   // each pass (index kImagePass for the Image pass; missing or short spans leave zeros). With `readback`
-  // the Image pass's frame is returned, else an empty Image.
-  rtr::Image render(const ShadertoyInputs& inputs, bool readback,
-                    std::span<const std::span<const std::byte>> userUniforms = {});
-  // Buffers back to 0 and the keyboard released (Shadertoy's restart).
-  void restart();
+  // the Image pass's frame is returned, else an empty Image. Out of memory and a lost device while
+  // submitting or waiting are ErrorTier::Failed errors.
+  Result<rtr::Image> render(const ShadertoyInputs& inputs, bool readback,
+                            std::span<const std::span<const std::byte>> userUniforms = {});
+  // Buffers back to 0 and the keyboard released (Shadertoy's restart). Fails as render() does.
+  Result<void> restart();
   // The keyboard texture every keyboard channel reads; update it before render().
   KeyboardTexture& keyboard() { return keyboard_; }
   const MultipassInfo& info() const { return info_; }

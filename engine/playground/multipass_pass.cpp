@@ -2,6 +2,7 @@
 
 #include "playground/shadertoy_source.h"
 #include "shader/compiler.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 #include "vk/pipeline.h"
 
@@ -14,7 +15,7 @@ namespace {
 
 constexpr uint32_t kBindings = 2 + kChannelCount; // block, channels, user block
 
-vk::UniqueDescriptorSetLayout makeSetLayout(const vk::Context& ctx, const std::string& name) {
+Result<vk::UniqueDescriptorSetLayout> makeSetLayout(const vk::Context& ctx, const std::string& name) {
   std::array<VkDescriptorSetLayoutBinding, kBindings> b{};
   b[0] = {kUniformBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
   for (uint32_t c = 0; c < kChannelCount; ++c)
@@ -26,23 +27,25 @@ vk::UniqueDescriptorSetLayout makeSetLayout(const vk::Context& ctx, const std::s
   ci.bindingCount = uint32_t(b.size());
   ci.pBindings = b.data();
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device(), &ci, nullptr, &layout));
+  RTR_TRY(vk::vkAlloc("vkCreateDescriptorSetLayout", name + " set layout",
+                      [&] { return vkCreateDescriptorSetLayout(ctx.device(), &ci, nullptr, &layout); }));
   ctx.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, layout, name + " set 0");
   return vk::UniqueDescriptorSetLayout(ctx, layout);
 }
 
-vk::UniquePipelineLayout makePipelineLayout(const vk::Context& ctx, VkDescriptorSetLayout set,
-                                            const std::string& name) {
+Result<vk::UniquePipelineLayout> makePipelineLayout(const vk::Context& ctx, VkDescriptorSetLayout set,
+                                                    const std::string& name) {
   VkPipelineLayoutCreateInfo ci = {VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   ci.setLayoutCount = 1;
   ci.pSetLayouts = &set;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreatePipelineLayout(ctx.device(), &ci, nullptr, &layout));
+  RTR_TRY(vk::vkAlloc("vkCreatePipelineLayout", name + " layout",
+                      [&] { return vkCreatePipelineLayout(ctx.device(), &ci, nullptr, &layout); }));
   ctx.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, name + " layout");
   return vk::UniquePipelineLayout(ctx, layout);
 }
 
-vk::UniqueDescriptorPool makePool(const vk::Context& ctx, const std::string& name) {
+Result<vk::UniqueDescriptorPool> makePool(const vk::Context& ctx, const std::string& name) {
   std::array<VkDescriptorPoolSize, 2> sizes = {
       {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4},
        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2 * kChannelCount}}};
@@ -50,10 +53,7 @@ vk::UniqueDescriptorPool makePool(const vk::Context& ctx, const std::string& nam
   ci.maxSets = 2;
   ci.poolSizeCount = uint32_t(sizes.size());
   ci.pPoolSizes = sizes.data();
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateDescriptorPool(ctx.device(), &ci, nullptr, &pool));
-  ctx.name(VK_OBJECT_TYPE_DESCRIPTOR_POOL, pool, name + " pool");
-  return vk::UniqueDescriptorPool(ctx, pool);
+  return vk::makeDescriptorPool(ctx, ci, name + " pool");
 }
 
 } // namespace
@@ -64,21 +64,28 @@ Result<std::unique_ptr<MultipassPass>> MultipassPass::create(const vk::Context& 
                                                              const std::string& name) {
   std::unique_ptr<MultipassPass> p(new MultipassPass(ctx));
   p->userBytes_ = userUniformBytes;
-  p->uniforms_ = vk::makeBuffer(ctx, sizeof(ShadertoyBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
-                                name + " uniforms");
+  auto uniforms = vk::makeBuffer(ctx, sizeof(ShadertoyBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
+                                 name + " uniforms");
+  if (!uniforms) return uniforms.error();
+  p->uniforms_ = std::move(*uniforms);
   // A block is always bound (16 bytes when the shader has no user uniforms), so the layout is one shape.
   const VkDeviceSize userSize = std::max<VkDeviceSize>(16, (userUniformBytes + 15) / 16 * 16);
-  p->user_ = vk::makeBuffer(ctx, userSize, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, name + " user uniforms");
+  auto user =
+      vk::makeBuffer(ctx, userSize, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, name + " user uniforms");
+  if (!user) return user.error();
+  p->user_ = std::move(*user);
   std::memset(p->user_->mapped, 0, size_t(userSize));
-  p->setLayout_ = makeSetLayout(ctx, name);
-  p->layout_ = makePipelineLayout(ctx, p->setLayout_.get(), name);
-  p->pool_ = makePool(ctx, name);
+  auto setLayout = makeSetLayout(ctx, name);
+  if (!setLayout) return setLayout.error();
+  p->setLayout_ = std::move(*setLayout);
+  auto layout = makePipelineLayout(ctx, p->setLayout_.get(), name);
+  if (!layout) return layout.error();
+  p->layout_ = std::move(*layout);
+  auto pool = makePool(ctx, name);
+  if (!pool) return pool.error();
+  p->pool_ = std::move(*pool);
   const VkDescriptorSetLayout layouts[2] = {p->setLayout_.get(), p->setLayout_.get()};
-  VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = p->pool_.get();
-  ai.descriptorSetCount = 2;
-  ai.pSetLayouts = layouts;
-  RTR_VK_CHECK(vkAllocateDescriptorSets(ctx.device(), &ai, p->sets_));
+  RTR_TRY(vk::allocateDescriptorSets(ctx, p->pool_.get(), layouts, 2, p->sets_, name + " descriptor sets"));
   VkDescriptorBufferInfo blockInfo = {p->uniforms_->buffer, 0, sizeof(ShadertoyBlock)};
   VkDescriptorBufferInfo userInfo = {p->user_->buffer, 0, userSize};
   for (int parity = 0; parity < 2; ++parity) {

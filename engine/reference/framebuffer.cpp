@@ -211,8 +211,9 @@ Result<Framebuffer> Framebuffer::create(const FramebufferDesc& desc) {
     if (desc.depth != gfx::DepthFormat::None) fb.depth_.assign(n, 0.0f);
     if (desc.depth == gfx::DepthFormat::D32_SFLOAT_S8_UINT) fb.stencil_.assign(n, 0);
   } catch (const std::bad_alloc&) {
-    return makeError("reference framebuffer: out of memory for " + std::to_string(desc.width) + "x" +
-                     std::to_string(desc.height) + " at " + std::to_string(desc.samples) + " samples");
+    return makeFailure("out of host memory: reference framebuffer " + std::to_string(desc.width) + "x" +
+                       std::to_string(desc.height) + " at " + std::to_string(desc.samples) +
+                       " samples (std::bad_alloc)");
   }
   return fb;
 }

@@ -40,12 +40,12 @@ Result<std::vector<ref::Texture>> decodeTextures(const scene::Scene& scene) {
       TextureImage chain = t.image;
       chain.levels.resize(1);
       auto mips = generateMipsCpu(chain, MipFilter::Box);
-      if (!mips) return makeError("texture '" + t.name + "': " + mips.error().message);
+      if (!mips) return mips.error().prefixed("texture '" + t.name + "': ");
       decoded = ref::Texture::build(chain);
     } else {
       decoded = ref::Texture::build(t.image);
     }
-    if (!decoded) return makeError("texture '" + t.name + "': " + decoded.error().message);
+    if (!decoded) return decoded.error().prefixed("texture '" + t.name + "': ");
     out.push_back(std::move(*decoded));
   }
   return out;
@@ -113,7 +113,7 @@ private:
     call.firstInstance = d.firstInstance;
     call.instanceCount = d.instanceCount;
     auto r = device_.draw(fb_, call);
-    if (!r) return makeError("mesh '" + mesh.name + "': " + r.error().message);
+    if (!r) return r.error().prefixed("mesh '" + mesh.name + "': ");
     return {};
   }
 

@@ -83,14 +83,14 @@ Result<ObjectDeformation> DeformationPacker::add(const scene::Object& object) {
       return makeError("object '" + object.name + "' names skin " + std::to_string(object.skin) +
                        ", which does not exist");
     auto first = palette(object.skin, object.skinning, mesh, object.mesh);
-    if (!first) return makeError("object '" + object.name + "': " + first.error().message);
+    if (!first) return first.error().prefixed("object '" + object.name + "': ");
     out.skinning = object.skinning == scene::SkinningMethod::DualQuaternion ? 2 : 1;
     out.draw.x = *first;
     out.restToWorld = &scene_.skins[size_t(object.skin)].jointMatrices[0];
   }
   if (!mesh.morphTargets.empty()) {
     auto first = deltas(mesh, object.mesh);
-    if (!first) return makeError("object '" + object.name + "': " + first.error().message);
+    if (!first) return first.error().prefixed("object '" + object.name + "': ");
     out.morphTargets = int32_t(mesh.morphTargets.size());
     out.draw.y = uint32_t(morphWeights_.size());
     out.draw.z = *first;

@@ -6,6 +6,7 @@
 
 #include "render/effect_library.h"
 #include "render/frame_plan.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 #include "vk/engine_layout.h"
 #include "vk/offscreen.h"
@@ -81,15 +82,8 @@ public:
 private:
   Result<void> run(VkCommandBuffer cmd) {
     submitted_ = submitted_ || cmd == renderCmd_.get();
-    VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-    cbi.commandBuffer = cmd;
-    VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-    si.commandBufferInfoCount = 1;
-    si.pCommandBufferInfos = &cbi;
-    RTR_VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &si, fence_.get()));
-    RTR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_.get(), VK_TRUE, UINT64_MAX));
-    RTR_VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_.get()));
-    return {};
+    return vk::submitAndWait(ctx_, cmd, fence_.get(),
+                             cmd == renderCmd_.get() ? "the frame's submission" : "the frame's readback");
   }
   const vk::Context& ctx_;
 };
@@ -106,10 +100,11 @@ public:
 private:
   Result<VkPipeline> pipeline(const PlannedDraw& draw);
   static Result<gfx::PipelineDesc> effectState(void* self, const std::string& effect);
-  void uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const;
+  Result<void> uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const;
   Result<void> uploadTextures(const scene::Scene& scene, VulkanFrame& f) const;
-  void bindResources(VulkanFrame& f, const FramePlan& plan) const;
+  Result<void> bindResources(VulkanFrame& f, const FramePlan& plan) const;
   Result<void> bindTextureSets(VulkanFrame& f, const FramePlan& plan);
+  Result<void> makeCommands(VulkanFrame& f) const;
 
   std::unique_ptr<vk::Context> ownedCtx_; // empty when RendererOptions::context was given
   vk::Context* ctx_ = nullptr;
@@ -208,7 +203,7 @@ Result<VkPipeline> VulkanRenderer::pipeline(const PlannedDraw& draw) {
   return handle;
 }
 
-void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const {
+Result<void> VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) const {
   f.meshes_.resize(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const auto& m = scene.meshes[i];
@@ -250,20 +245,27 @@ void VulkanRenderer::uploadMeshes(const scene::Scene& scene, VulkanFrame& f) con
     }
     static_assert(sizeof(glm::vec2) == 8);
     if (uv1) std::memcpy(&soa[b.uv1Offset], m.uv1.data(), 8 * n);
-    b.vertices = vk::makeDeviceBuffer(*ctx_, soa.data(), soa.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                      "mesh '" + m.name + "' vertex streams");
+    auto vertices = vk::makeDeviceBuffer(*ctx_, soa.data(), soa.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                         "mesh '" + m.name + "' vertex streams");
+    if (!vertices) return vertices.error();
+    b.vertices = std::move(*vertices);
     if (m.indices.empty()) continue;
     // 16-bit indices when every index fits: half the index traffic, as any engine would do.
+    std::vector<uint16_t> small;
     if (n <= 65536) {
-      std::vector<uint16_t> small(m.indices.begin(), m.indices.end());
+      small.assign(m.indices.begin(), m.indices.end());
       b.indexType = VK_INDEX_TYPE_UINT16;
-      b.indices = vk::makeDeviceBuffer(*ctx_, small.data(), small.size() * sizeof(uint16_t),
-                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
-    } else {
-      b.indices = vk::makeDeviceBuffer(*ctx_, m.indices.data(), m.indices.size() * sizeof(uint32_t),
-                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
     }
+    auto indices =
+        small.empty()
+            ? vk::makeDeviceBuffer(*ctx_, m.indices.data(), m.indices.size() * sizeof(uint32_t),
+                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices")
+            : vk::makeDeviceBuffer(*ctx_, small.data(), small.size() * sizeof(uint16_t),
+                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "mesh '" + m.name + "' indices");
+    if (!indices) return indices.error();
+    b.indices = std::move(*indices);
   }
+  return {};
 }
 
 Result<void> VulkanRenderer::uploadTextures(const scene::Scene& scene, VulkanFrame& f) const {
@@ -281,17 +283,16 @@ Result<void> VulkanRenderer::uploadTextures(const scene::Scene& scene, VulkanFra
 // textures where a slot is unbound) and the TextureBlock.
 Result<void> VulkanRenderer::bindTextureSets(VulkanFrame& f, const FramePlan& plan) {
   const auto count = uint32_t(plan.textureSets.size());
-  VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = f.pool_.get();
-  ai.descriptorSetCount = count;
   std::vector<VkDescriptorSetLayout> layouts(count, layout_.textureSet.get());
-  ai.pSetLayouts = layouts.data();
   f.textureSets_.resize(count);
-  RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, f.textureSets_.data()));
+  RTR_TRY(vk::allocateDescriptorSets(*ctx_, f.pool_.get(), layouts.data(), count, f.textureSets_.data(),
+                                     "texture descriptor sets"));
   for (uint32_t s = 0; s < count; ++s) {
     const TextureSet& set = plan.textureSets[s];
-    f.textureBlocks_.push_back(vk::makeBuffer(*ctx_, sizeof set.block, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                              true, "texture block " + std::to_string(s)));
+    auto made = vk::makeBuffer(*ctx_, sizeof set.block, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true,
+                               "texture block " + std::to_string(s));
+    if (!made) return made.error();
+    f.textureBlocks_.push_back(std::move(*made));
     std::memcpy(f.textureBlocks_.back()->mapped, &set.block, sizeof set.block);
     VkDescriptorImageInfo images[kTextureBindings];
     for (int b = 0; b < kTextureBindings; ++b) {
@@ -320,26 +321,30 @@ Result<void> VulkanRenderer::bindTextureSets(VulkanFrame& f, const FramePlan& pl
   return {};
 }
 
-void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const {
-  auto hostBuffer = [&](const void* data, size_t size, VkBufferUsageFlags usage, const char* name) {
+Result<void> VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const {
+  auto hostBuffer = [&](vk::UniqueBuffer& out, const void* data, size_t size, VkBufferUsageFlags usage,
+                        const char* name) -> Result<void> {
     auto b = vk::makeBuffer(*ctx_, std::max<size_t>(size, 16), usage, true, name);
-    std::memcpy(b->mapped, data, size);
-    return b;
+    if (!b) return b.error();
+    if (size) std::memcpy((*b)->mapped, data, size);
+    out = std::move(*b);
+    return {};
   };
-  f.frameUbo_ = hostBuffer(&plan.frame, sizeof plan.frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame block");
-  f.lightUbo_ = hostBuffer(plan.lights.data(), plan.lights.size() * sizeof(GpuLight),
-                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "lights");
-  f.instances_ = hostBuffer(plan.instances.data(), plan.instances.size() * sizeof(gfx::InstanceData),
-                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances");
-  f.skinning_ = hostBuffer(plan.skinning.data(), plan.skinning.size() * sizeof(glm::vec4),
-                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint palettes");
-  f.morphDeltas_ = hostBuffer(plan.morphDeltas.data(), plan.morphDeltas.size() * sizeof(glm::vec4),
-                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph deltas");
-  f.morphWeights_ = hostBuffer(plan.morphWeights.data(), plan.morphWeights.size() * sizeof(float),
-                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph weights");
+  RTR_TRY(hostBuffer(f.frameUbo_, &plan.frame, sizeof plan.frame, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                     "frame block"));
+  RTR_TRY(hostBuffer(f.lightUbo_, plan.lights.data(), plan.lights.size() * sizeof(GpuLight),
+                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "lights"));
+  RTR_TRY(hostBuffer(f.instances_, plan.instances.data(), plan.instances.size() * sizeof(gfx::InstanceData),
+                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "instances"));
+  RTR_TRY(hostBuffer(f.skinning_, plan.skinning.data(), plan.skinning.size() * sizeof(glm::vec4),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "joint palettes"));
+  RTR_TRY(hostBuffer(f.morphDeltas_, plan.morphDeltas.data(), plan.morphDeltas.size() * sizeof(glm::vec4),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph deltas"));
+  RTR_TRY(hostBuffer(f.morphWeights_, plan.morphWeights.data(), plan.morphWeights.size() * sizeof(float),
+                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "morph weights"));
   const uint8_t zeros[16] = {};
-  f.constantStream_ =
-      hostBuffer(zeros, sizeof zeros, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "unskinned joints/weights");
+  RTR_TRY(hostBuffer(f.constantStream_, zeros, sizeof zeros, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                     "unskinned joints/weights"));
 
   const auto textureSets = uint32_t(plan.textureSets.size());
   VkDescriptorPoolSize sizes[] = {
@@ -350,15 +355,11 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
   pci.maxSets = 1 + textureSets;
   pci.poolSizeCount = 3;
   pci.pPoolSizes = sizes;
-  VkDescriptorPool pool = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateDescriptorPool(ctx_->device(), &pci, nullptr, &pool));
-  ctx_->name(VK_OBJECT_TYPE_DESCRIPTOR_POOL, pool, "frame descriptors");
-  f.pool_ = vk::UniqueDescriptorPool(*ctx_, pool);
-  VkDescriptorSetAllocateInfo ai = {VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ai.descriptorPool = pool;
-  ai.descriptorSetCount = 1;
-  ai.pSetLayouts = &layout_.frameSet.get();
-  RTR_VK_CHECK(vkAllocateDescriptorSets(ctx_->device(), &ai, &f.set_));
+  auto pool = vk::makeDescriptorPool(*ctx_, pci, "frame descriptors");
+  if (!pool) return pool.error();
+  f.pool_ = std::move(*pool);
+  RTR_TRY(vk::allocateDescriptorSets(*ctx_, f.pool_.get(), &layout_.frameSet.get(), 1, &f.set_,
+                                     "the frame descriptor set"));
 
   VkDescriptorBufferInfo infos[] = {{f.frameUbo_->buffer, 0, VK_WHOLE_SIZE},
                                     {f.lightUbo_->buffer, 0, VK_WHOLE_SIZE},
@@ -375,6 +376,24 @@ void VulkanRenderer::bindResources(VulkanFrame& f, const FramePlan& plan) const 
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(ctx_->device(), 5, writes, 0, nullptr);
+  return {};
+}
+
+// The frame's fence, its two command buffers and its timestamp pool.
+Result<void> VulkanRenderer::makeCommands(VulkanFrame& f) const {
+  auto fence = vk::makeFence(*ctx_, "frame fence");
+  if (!fence) return fence.error();
+  f.fence_ = std::move(*fence);
+  auto render = vk::makeCommandBuffer(*ctx_, "frame render");
+  if (!render) return render.error();
+  f.renderCmd_ = std::move(*render);
+  auto timestamps = vk::makeTimestampPool(*ctx_, 2, "frame timestamps", f.timestampBits_);
+  if (!timestamps) return timestamps.error();
+  f.timestamps_ = std::move(*timestamps);
+  auto readback = vk::makeCommandBuffer(*ctx_, "frame readback");
+  if (!readback) return readback.error();
+  f.readbackCmd_ = std::move(*readback);
+  return {};
 }
 
 Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene& scene,
@@ -399,18 +418,15 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
 
   auto f = std::make_unique<VulkanFrame>(*ctx_);
   f->target_ = std::move(*target);
-  uploadMeshes(scene, *f);
+  RTR_TRY(uploadMeshes(scene, *f));
   RTR_TRY(uploadTextures(scene, *f));
-  bindResources(*f, *plan);
+  RTR_TRY(bindResources(*f, *plan));
   RTR_TRY(bindTextureSets(*f, *plan));
-  f->fence_ = vk::makeFence(*ctx_, "frame fence");
-  f->renderCmd_ = vk::makeCommandBuffer(*ctx_, "frame render");
-  f->timestamps_ = vk::makeTimestampPool(*ctx_, 2, "frame timestamps", f->timestampBits_);
-  f->readbackCmd_ = vk::makeCommandBuffer(*ctx_, "frame readback");
+  RTR_TRY(makeCommands(*f));
 
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO}; // re-submittable (no ONE_TIME)
   VkCommandBuffer cmd = f->renderCmd_.get();
-  RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  RTR_TRY(vk::allocTry(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer", "the frame's commands"));
   if (f->timestamps_) {
     vkCmdResetQueryPool(cmd, f->timestamps_.get(), 0, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, f->timestamps_.get(), 0);
@@ -466,12 +482,12 @@ Result<std::unique_ptr<RecordedFrame>> VulkanRenderer::record(const scene::Scene
   f->target_.end(cmd);
   if (f->timestamps_)
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, f->timestamps_.get(), 1);
-  RTR_VK_CHECK(vkEndCommandBuffer(cmd));
+  RTR_TRY(vk::allocTry(vkEndCommandBuffer(cmd), "vkEndCommandBuffer", "the frame's commands"));
 
   VkCommandBuffer rb = f->readbackCmd_.get();
-  RTR_VK_CHECK(vkBeginCommandBuffer(rb, &bi));
+  RTR_TRY(vk::allocTry(vkBeginCommandBuffer(rb, &bi), "vkBeginCommandBuffer", "the frame's readback"));
   f->target_.recordReadback(rb);
-  RTR_VK_CHECK(vkEndCommandBuffer(rb));
+  RTR_TRY(vk::allocTry(vkEndCommandBuffer(rb), "vkEndCommandBuffer", "the frame's readback"));
   return std::unique_ptr<RecordedFrame>(std::move(f));
 }
 

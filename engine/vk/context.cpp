@@ -1,5 +1,6 @@
 #include "vk/context.h"
 
+#include "vk/allocation.h"
 #include "vk/check.h"
 
 #include <algorithm>
@@ -19,29 +20,34 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
   return VK_FALSE; // never abort the call: the message is reported and the command fails afterwards
 }
 
-bool hasLayer(const char* name) {
+// The enumerations fail only for want of host memory (a Failed-tier error), never for their arguments.
+Result<bool> hasLayer(const char* name) {
   uint32_t n = 0;
-  RTR_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, nullptr));
+  RTR_TRY(vkTry(vkEnumerateInstanceLayerProperties(&n, nullptr), "vkEnumerateInstanceLayerProperties"));
   std::vector<VkLayerProperties> layers(n);
-  RTR_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, layers.data()));
+  RTR_TRY(vkTry(vkEnumerateInstanceLayerProperties(&n, layers.data()), "vkEnumerateInstanceLayerProperties"));
   return std::any_of(layers.begin(), layers.end(),
                      [&](const auto& l) { return std::strcmp(l.layerName, name) == 0; });
 }
 
-bool hasInstanceExtension(const char* name, const char* layer = nullptr) {
+Result<bool> hasInstanceExtension(const char* name, const char* layer = nullptr) {
   uint32_t n = 0;
-  RTR_VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &n, nullptr));
+  RTR_TRY(vkTry(vkEnumerateInstanceExtensionProperties(layer, &n, nullptr),
+                "vkEnumerateInstanceExtensionProperties"));
   std::vector<VkExtensionProperties> exts(n);
-  RTR_VK_CHECK(vkEnumerateInstanceExtensionProperties(layer, &n, exts.data()));
+  RTR_TRY(vkTry(vkEnumerateInstanceExtensionProperties(layer, &n, exts.data()),
+                "vkEnumerateInstanceExtensionProperties"));
   return std::any_of(exts.begin(), exts.end(),
                      [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
 
-bool hasDeviceExtension(VkPhysicalDevice physical, const char* name) {
+Result<bool> hasDeviceExtension(VkPhysicalDevice physical, const char* name) {
   uint32_t n = 0;
-  RTR_VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr));
+  RTR_TRY(vkTry(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr),
+                "vkEnumerateDeviceExtensionProperties"));
   std::vector<VkExtensionProperties> exts(n);
-  RTR_VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, exts.data()));
+  RTR_TRY(vkTry(vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, exts.data()),
+                "vkEnumerateDeviceExtensionProperties"));
   return std::any_of(exts.begin(), exts.end(),
                      [&](const auto& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
@@ -88,13 +94,17 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   std::vector<const char*> extensions = options.instanceExtensions;
   bool debugUtils = false;
   if (options.validate) {
-    if (!hasLayer("VK_LAYER_KHRONOS_validation"))
+    auto layer = hasLayer("VK_LAYER_KHRONOS_validation");
+    if (!layer) return layer.error();
+    if (!*layer)
       return makeError(
           "--validate: VK_LAYER_KHRONOS_validation is not installed (Debian: vulkan-validationlayers)");
     layers.push_back("VK_LAYER_KHRONOS_validation");
     debugUtils = true;
   } else {
-    debugUtils = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    auto has = hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (!has) return has.error();
+    debugUtils = *has;
   }
   if (debugUtils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
 
@@ -135,7 +145,9 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   if (options.validate) {
     auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-    RTR_VK_CHECK(createMessenger(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_));
+    RTR_TRY(vkAlloc("vkCreateDebugUtilsMessengerEXT", "the validation messenger", [&] {
+      return createMessenger(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_);
+    }));
   }
   if (debugUtils)
     ctx->setObjectName_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
@@ -143,19 +155,25 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
 
   // --- physical device ----------------------------------------------------------------------------
   uint32_t count = 0;
-  RTR_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr));
+  RTR_TRY(vkTry(vkEnumeratePhysicalDevices(ctx->instance_, &count, nullptr), "vkEnumeratePhysicalDevices"));
   if (count == 0)
     return makeError("no Vulkan device found (Debian: install mesa-vulkan-drivers for lavapipe)");
   std::vector<VkPhysicalDevice> devices(count);
-  RTR_VK_CHECK(vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data()));
+  RTR_TRY(vkTry(vkEnumeratePhysicalDevices(ctx->instance_, &count, devices.data()),
+                "vkEnumeratePhysicalDevices"));
   auto chosen = chooseDevice(devices, options.device);
   if (!chosen) return chosen.error();
   ctx->physical_ = devices[*chosen];
 
   VkPhysicalDeviceProperties2 props2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  VkPhysicalDeviceMaintenance3Properties maintenance3 = {
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
   props2.pNext = &ctx->driverProps_;
+  ctx->driverProps_.pNext = &maintenance3;
   vkGetPhysicalDeviceProperties2(ctx->physical_, &props2);
   ctx->props_ = props2.properties;
+  ctx->driverProps_.pNext = nullptr;
+  ctx->maxAllocationSize_ = maintenance3.maxMemoryAllocationSize;
   if (ctx->props_.apiVersion < VK_API_VERSION_1_3)
     return makeError(std::string("device '") + ctx->props_.deviceName + "' offers Vulkan " +
                      versionString(ctx->props_.apiVersion) + "; rtr needs 1.3");
@@ -197,7 +215,9 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   VkPhysicalDeviceVulkan12Features have12 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan13Features have13 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 have2 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  const bool borderExt = hasDeviceExtension(ctx->physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
+  auto hasBorderExt = hasDeviceExtension(ctx->physical_, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
+  if (!hasBorderExt) return hasBorderExt.error();
+  const bool borderExt = *hasBorderExt;
   have2.pNext = &have13;
   have13.pNext = &have12;
   if (borderExt) have12.pNext = &haveBorder; // chaining an unsupported extension's struct is not allowed
@@ -250,7 +270,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   VkCommandPoolCreateInfo pci = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pci.queueFamilyIndex = ctx->queueFamily_;
-  RTR_VK_CHECK(vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->pool_));
+  RTR_TRY(vkAlloc("vkCreateCommandPool", "the command pool",
+                  [&] { return vkCreateCommandPool(ctx->device_, &pci, nullptr, &ctx->pool_); }));
   ctx->name(VK_OBJECT_TYPE_COMMAND_POOL, ctx->pool_, "rtr main pool");
   return ctx;
 }
@@ -294,7 +315,8 @@ void Context::setName(VkObjectType type, uint64_t handle, const std::string& n) 
   info.objectType = type;
   info.objectHandle = handle;
   info.pObjectName = n.c_str();
-  RTR_VK_CHECK(setObjectName_(device_, &info));
+  // Fails only for want of host memory; a missing debug name changes no result, so it is not an error.
+  (void)setObjectName_(device_, &info);
 }
 
 std::vector<std::string> Context::messages() const {
@@ -307,29 +329,45 @@ void Context::recordMessage(std::string message) {
   messages_.push_back(std::move(message));
 }
 
-VkCommandBuffer Context::beginOneShot() const {
+Result<VkCommandBuffer> Context::beginOneShot() const {
   VkCommandBufferAllocateInfo ai = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = pool_;
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
   VkCommandBuffer cmd = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  RTR_TRY(vkAlloc("vkAllocateCommandBuffers", "a one-shot command buffer",
+                  [&] { return vkAllocateCommandBuffers(device_, &ai, &cmd); }));
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  RTR_VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  if (auto begun =
+          allocTry(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer", "a one-shot command buffer");
+      !begun) {
+    vkFreeCommandBuffers(device_, pool_, 1, &cmd);
+    return begun.error();
+  }
   return cmd;
 }
 
-void Context::endOneShot(VkCommandBuffer cmd) const {
-  RTR_VK_CHECK(vkEndCommandBuffer(cmd));
-  VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  cbi.commandBuffer = cmd;
-  VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  si.commandBufferInfoCount = 1;
-  si.pCommandBufferInfos = &cbi;
-  RTR_VK_CHECK(vkQueueSubmit2(queue_, 1, &si, VK_NULL_HANDLE));
-  RTR_VK_CHECK(vkQueueWaitIdle(queue_));
+Result<void> Context::endOneShot(VkCommandBuffer cmd) const {
+  VkResult r = vkEndCommandBuffer(cmd);
+  const char* call = "vkEndCommandBuffer";
+  if (r == VK_SUCCESS) {
+    VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cbi.commandBuffer = cmd;
+    VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    si.commandBufferInfoCount = 1;
+    si.pCommandBufferInfos = &cbi;
+    call = "vkQueueSubmit2";
+    r = countedCall(call, "a one-shot submission",
+                    [&] { return vkQueueSubmit2(queue_, 1, &si, VK_NULL_HANDLE); });
+    if (r == VK_SUCCESS) {
+      call = "vkQueueWaitIdle";
+      r = vkQueueWaitIdle(queue_);
+    }
+  }
+  // A failed wait leaves nothing pending that could still use the buffer (device lost, or never submitted).
   vkFreeCommandBuffers(device_, pool_, 1, &cmd);
+  return allocTry(r, call, "a one-shot submission");
 }
 
 } // namespace rtr::vk

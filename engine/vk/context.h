@@ -54,6 +54,13 @@ public:
   // with `fallback` bits. Returns UINT32_MAX when none fits.
   uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
                           VkMemoryPropertyFlags fallback = 0) const;
+  // VkPhysicalDeviceMaintenance3Properties::maxMemoryAllocationSize: a larger vkAllocateMemory is
+  // refused up front (vk/resources.h).
+  VkDeviceSize maxMemoryAllocationSize() const { return maxAllocationSize_; }
+  // The size of the heap of memory type `type`.
+  VkDeviceSize heapSize(uint32_t type) const {
+    return memProps_.memoryHeaps[memProps_.memoryTypes[type].heapIndex].size;
+  }
   // Sample counts the device supports for colour and depth framebuffers together (e.g. {1, 4} on lavapipe).
   std::vector<int> framebufferSampleCounts() const;
 
@@ -68,19 +75,21 @@ public:
   std::vector<std::string> messages() const;
   void recordMessage(std::string message);
 
-  // One-shot command buffer on the queue: record with `fn`, submit, wait.
+  // One-shot command buffer on the queue: record with `fn`, submit, wait. Allocating, submitting or
+  // waiting can fail for want of memory or a lost device: an ErrorTier::Failed result (vk/allocation.h).
   template <class F>
-  void submitNow(F&& fn) const {
-    VkCommandBuffer cmd = beginOneShot();
-    fn(cmd);
-    endOneShot(cmd);
+  [[nodiscard]] Result<void> submitNow(F&& fn) const {
+    auto cmd = beginOneShot();
+    if (!cmd) return cmd.error();
+    fn(*cmd);
+    return endOneShot(*cmd);
   }
   VkCommandPool commandPool() const { return pool_; }
 
 private:
   Context() = default;
-  VkCommandBuffer beginOneShot() const;
-  void endOneShot(VkCommandBuffer cmd) const;
+  Result<VkCommandBuffer> beginOneShot() const;
+  Result<void> endOneShot(VkCommandBuffer cmd) const;
 
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
@@ -92,6 +101,7 @@ private:
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceDriverProperties driverProps_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   VkPhysicalDeviceMemoryProperties memProps_{};
+  VkDeviceSize maxAllocationSize_ = 0;
   DeviceFeatures features_;
   PFN_vkSetDebugUtilsObjectNameEXT setObjectName_ = nullptr;
   mutable std::mutex messagesMutex_;

@@ -1,6 +1,7 @@
 #include "vk/engine_layout.h"
 
 #include "gfx/shader_interface.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 
 #include <iterator>
@@ -14,7 +15,8 @@ Result<VkDescriptorSetLayout> setLayout(const Context& ctx, const VkDescriptorSe
   dci.bindingCount = count;
   dci.pBindings = bindings;
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device(), &dci, nullptr, &layout));
+  RTR_TRY(vkAlloc("vkCreateDescriptorSetLayout", name,
+                  [&] { return vkCreateDescriptorSetLayout(ctx.device(), &dci, nullptr, &layout); }));
   ctx.name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, layout, name);
   return layout;
 }
@@ -55,7 +57,8 @@ Result<EngineLayout> createEngineLayout(const Context& ctx) {
   pci.setLayoutCount = 2;
   pci.pSetLayouts = sets;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreatePipelineLayout(ctx.device(), &pci, nullptr, &layout));
+  RTR_TRY(vkAlloc("vkCreatePipelineLayout", "engine interface layout",
+                  [&] { return vkCreatePipelineLayout(ctx.device(), &pci, nullptr, &layout); }));
   ctx.name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, layout, "engine interface layout");
   out.pipeline = UniquePipelineLayout(ctx, layout);
   return out;

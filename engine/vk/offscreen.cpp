@@ -56,14 +56,21 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
   t.ctx_ = &ctx;
   t.info_ = info;
   const VkExtent2D extent{info.width, info.height};
-  t.color_ = makeImage(ctx, {colorFormat, extent, samples, colorUsage, VK_IMAGE_ASPECT_COLOR_BIT},
-                       "offscreen colour");
-  if (info.samples > 1)
-    t.resolve_ = makeImage(ctx,
-                           {colorFormat, extent, VK_SAMPLE_COUNT_1_BIT,
-                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                            VK_IMAGE_ASPECT_COLOR_BIT},
-                           "offscreen resolve");
+  // The names are what an out-of-memory error names ("colour target 16384x16384 4x R8G8B8A8_SRGB needs
+  // 4.0 GiB ...").
+  auto color =
+      makeImage(ctx, {colorFormat, extent, samples, colorUsage, VK_IMAGE_ASPECT_COLOR_BIT}, "colour target");
+  if (!color) return color.error();
+  t.color_ = std::move(*color);
+  if (info.samples > 1) {
+    auto resolve = makeImage(ctx,
+                             {colorFormat, extent, VK_SAMPLE_COUNT_1_BIT,
+                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_COLOR_BIT},
+                             "resolve target");
+    if (!resolve) return resolve.error();
+    t.resolve_ = std::move(*resolve);
+  }
   if (info.depth != gfx::DepthFormat::None) {
     const VkFormat depthFormat = toVk(kDepthFormat, info.depth);
     if (!formatSupports(ctx, depthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, info.samples))
@@ -71,13 +78,17 @@ Result<OffscreenTarget> OffscreenTarget::create(const Context& ctx, const Offscr
                        "' is not supported on this device");
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
     if (info.depth == gfx::DepthFormat::D32_SFLOAT_S8_UINT) aspect |= VK_IMAGE_ASPECT_STENCIL_BIT;
-    t.depth_ =
+    auto depth =
         makeImage(ctx, {depthFormat, extent, samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, aspect},
-                  "offscreen depth");
+                  "depth target");
+    if (!depth) return depth.error();
+    t.depth_ = std::move(*depth);
   }
   const size_t texel = info.color == gfx::ColorFormat::RGBA16_SFLOAT ? 8 : 4;
-  t.readback_ = makeBuffer(ctx, VkDeviceSize(info.width) * info.height * texel,
-                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "offscreen readback");
+  auto readback = makeBuffer(ctx, VkDeviceSize(info.width) * info.height * texel,
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "readback buffer");
+  if (!readback) return readback.error();
+  t.readback_ = std::move(*readback);
   return t;
 }
 

@@ -1,6 +1,7 @@
 #include "vk/pipeline.h"
 
 #include "gfx/vertex.h"
+#include "vk/allocation.h"
 #include "vk/check.h"
 #include "vk/pipeline_tables.h"
 #include "vk/spirv_inputs.h"
@@ -101,7 +102,8 @@ Result<UniquePipeline> createGraphicsPipeline(const Context& ctx, const Graphics
     mci.codeSize = s.spirv.size_bytes();
     mci.pCode = s.spirv.data();
     VkShaderModule module = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreateShaderModule(ctx.device(), &mci, nullptr, &module));
+    RTR_TRY(vkAlloc("vkCreateShaderModule", "shader module " + s.name,
+                    [&] { return vkCreateShaderModule(ctx.device(), &mci, nullptr, &module); }));
     ctx.name(VK_OBJECT_TYPE_SHADER_MODULE, module, s.name);
     modules.emplace_back(ctx, module);
     VkPipelineShaderStageCreateInfo ssi = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -207,7 +209,9 @@ Result<UniquePipeline> createGraphicsPipeline(const Context& ctx, const Graphics
   pci.pDynamicState = &dyn;
   pci.layout = info.layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  RTR_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline));
+  RTR_TRY(vkAlloc("vkCreateGraphicsPipelines", "pipeline " + info.name, [&] {
+    return vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline);
+  }));
   ctx.name(VK_OBJECT_TYPE_PIPELINE, pipeline, info.name);
   return UniquePipeline(ctx, pipeline);
 }

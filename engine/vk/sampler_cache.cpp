@@ -1,5 +1,6 @@
 #include "vk/sampler_cache.h"
 
+#include "vk/allocation.h"
 #include "vk/check.h"
 #include "vk/sampler_tables.h"
 
@@ -137,7 +138,8 @@ Result<VkSampler> SamplerCache::get(const gfx::SamplerDesc& desc) {
     ci.pNext = &border;
   }
   VkSampler sampler = VK_NULL_HANDLE;
-  RTR_TRY(vkTry(vkCreateSampler(ctx_->device(), &ci, nullptr, &sampler), "vkCreateSampler"));
+  RTR_TRY(vkAlloc("vkCreateSampler", "sampler " + samplerName(d),
+                  [&] { return vkCreateSampler(ctx_->device(), &ci, nullptr, &sampler); }));
   ctx_->name(VK_OBJECT_TYPE_SAMPLER, sampler, samplerName(d));
   if (d.borderColor == gfx::BorderColor::FloatCustom) ++customBorderSamplers_;
   samplers_.emplace(d, sampler);

@@ -1,5 +1,6 @@
 #include "vk/swapchain.h"
 
+#include "vk/allocation.h"
 #include "vk/check.h"
 
 #include <algorithm>
@@ -119,16 +120,21 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Context& ctx, const S
   ci.presentMode = info.presentMode;
   ci.clipped = VK_TRUE;
   ci.oldSwapchain = info.oldSwapchain;
-  RTR_TRY(vkTry(vkCreateSwapchainKHR(ctx.device(), &ci, nullptr, &sc->swapchain_), "vkCreateSwapchainKHR"));
+  RTR_TRY(vkAlloc("vkCreateSwapchainKHR",
+                  "the swapchain " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                      " with " + std::to_string(count) + " images",
+                  [&] { return vkCreateSwapchainKHR(ctx.device(), &ci, nullptr, &sc->swapchain_); }));
   ctx.name(VK_OBJECT_TYPE_SWAPCHAIN_KHR, sc->swapchain_, "swapchain");
   sc->format_ = format->format;
   sc->extent_ = extent;
   sc->minImageCount_ = count;
 
   uint32_t n = 0;
-  RTR_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device(), sc->swapchain_, &n, nullptr));
+  RTR_TRY(
+      vkTry(vkGetSwapchainImagesKHR(ctx.device(), sc->swapchain_, &n, nullptr), "vkGetSwapchainImagesKHR"));
   sc->images_.resize(n);
-  RTR_VK_CHECK(vkGetSwapchainImagesKHR(ctx.device(), sc->swapchain_, &n, sc->images_.data()));
+  RTR_TRY(vkTry(vkGetSwapchainImagesKHR(ctx.device(), sc->swapchain_, &n, sc->images_.data()),
+                "vkGetSwapchainImagesKHR"));
   for (uint32_t i = 0; i < n; ++i) {
     VkImageViewCreateInfo vi = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vi.image = sc->images_[i];
@@ -136,7 +142,8 @@ Result<std::unique_ptr<Swapchain>> Swapchain::create(const Context& ctx, const S
     vi.format = sc->format_;
     vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
     VkImageView view = VK_NULL_HANDLE;
-    RTR_VK_CHECK(vkCreateImageView(ctx.device(), &vi, nullptr, &view));
+    RTR_TRY(vkAlloc("vkCreateImageView", "swapchain view " + std::to_string(i),
+                    [&] { return vkCreateImageView(ctx.device(), &vi, nullptr, &view); }));
     sc->views_.push_back(view);
     ctx.name(VK_OBJECT_TYPE_IMAGE, sc->images_[i], "swapchain image " + std::to_string(i));
     ctx.name(VK_OBJECT_TYPE_IMAGE_VIEW, view, "swapchain view " + std::to_string(i));

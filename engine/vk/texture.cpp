@@ -1,5 +1,6 @@
 #include "vk/texture.h"
 
+#include "vk/allocation.h"
 #include "vk/barriers.h"
 #include "vk/check.h"
 
@@ -107,76 +108,19 @@ Result<void> validate(const Context& ctx, const TextureImage& im, bool gpuMips, 
   return {};
 }
 
-// A host-visible buffer whose allocation failure (a large texture) is an expected error, not an abort.
-Result<UniqueBuffer> makeHostBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                                    const std::string& name) {
-  Buffer b;
-  b.size = size;
-  VkBufferCreateInfo ci = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  ci.size = size;
-  ci.usage = usage;
-  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  RTR_TRY(vkTry(vkCreateBuffer(ctx.device(), &ci, nullptr, &b.buffer), "vkCreateBuffer"));
-  UniqueBuffer owned(ctx, b); // destroys the buffer on the error paths below
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(ctx.device(), b.buffer, &req);
-  const VkMemoryPropertyFlags host =
-      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  VkMemoryAllocateInfo ai = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  ai.allocationSize = req.size;
-  ai.memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, host, host);
-  if (ai.memoryTypeIndex == UINT32_MAX) return makeError(name + ": no host-visible coherent memory type");
-  RTR_TRY(vkTry(vkAllocateMemory(ctx.device(), &ai, nullptr, &owned->memory), "vkAllocateMemory"));
-  RTR_VK_CHECK(vkBindBufferMemory(ctx.device(), owned->buffer, owned->memory, 0));
-  RTR_VK_CHECK(vkMapMemory(ctx.device(), owned->memory, 0, VK_WHOLE_SIZE, 0, &owned->mapped));
-  ctx.name(VK_OBJECT_TYPE_BUFFER, owned->buffer, name);
-  ctx.name(VK_OBJECT_TYPE_DEVICE_MEMORY, owned->memory, name + " memory");
-  return owned;
-}
-
 Result<UniqueImage> makeTextureImage(const Context& ctx, const TextureImage& im, uint32_t levels,
                                      const std::string& name) {
-  Image out;
-  out.format = vkFormat(im.format);
-  out.extent = {uint32_t(im.width), uint32_t(im.height)};
-  out.aspect = VK_IMAGE_ASPECT_COLOR_BIT;
-  VkImageCreateInfo ci = {VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  ci.flags = im.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
-  ci.imageType = VK_IMAGE_TYPE_2D;
-  ci.format = out.format;
-  ci.extent = {out.extent.width, out.extent.height, 1};
-  ci.mipLevels = levels;
-  ci.arrayLayers = uint32_t(im.layers);
-  ci.samples = VK_SAMPLE_COUNT_1_BIT;
-  ci.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ci.usage = kUsage;
-  ci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  ci.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  RTR_TRY(vkTry(vkCreateImage(ctx.device(), &ci, nullptr, &out.image), "vkCreateImage"));
-  UniqueImage owned(ctx, out);
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(ctx.device(), owned->image, &req);
-  VkMemoryAllocateInfo ai = {VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  ai.allocationSize = req.size;
-  ai.memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0);
-  if (ai.memoryTypeIndex == UINT32_MAX) return makeError("texture '" + name + "': no memory type fits");
-  VkResult r = vkAllocateMemory(ctx.device(), &ai, nullptr, &owned->memory);
-  if (r != VK_SUCCESS)
-    return makeError("texture '" + name + "': " + std::to_string(req.size) +
-                     " bytes of device memory: vkAllocateMemory failed: " + resultName(r));
-  RTR_VK_CHECK(vkBindImageMemory(ctx.device(), owned->image, owned->memory, 0));
-  VkImageViewCreateInfo vi = {VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vi.image = owned->image;
-  vi.viewType = im.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
-                : im.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                : VK_IMAGE_VIEW_TYPE_2D;
-  vi.format = out.format;
-  vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, uint32_t(im.layers)};
-  RTR_VK_CHECK(vkCreateImageView(ctx.device(), &vi, nullptr, &owned->view));
-  ctx.name(VK_OBJECT_TYPE_IMAGE, owned->image, name);
-  ctx.name(VK_OBJECT_TYPE_IMAGE_VIEW, owned->view, name + " view");
-  ctx.name(VK_OBJECT_TYPE_DEVICE_MEMORY, owned->memory, name + " memory");
-  return owned;
+  ImageInfo info;
+  info.format = vkFormat(im.format);
+  info.extent = {uint32_t(im.width), uint32_t(im.height)};
+  info.usage = kUsage;
+  info.mipLevels = levels;
+  info.arrayLayers = uint32_t(im.layers);
+  info.flags = im.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
+  info.viewType = im.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
+                  : im.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                  : VK_IMAGE_VIEW_TYPE_2D;
+  return makeImage(ctx, info, name);
 }
 
 struct Transition {
@@ -195,21 +139,17 @@ void transition(VkCommandBuffer cmd, VkImage image, uint32_t layers, const Trans
 
 // One primary command buffer, submitted with a fence and waited on.
 template <class F>
-void submitAndWait(const Context& ctx, const std::string& name, F&& record) {
-  UniqueCommandBuffer cmd = makeCommandBuffer(ctx, name + " commands");
+Result<void> recordAndWait(const Context& ctx, const std::string& name, F&& record) {
+  auto cmd = makeCommandBuffer(ctx, name + " commands");
+  if (!cmd) return cmd.error();
+  auto fence = makeFence(ctx, name + " fence");
+  if (!fence) return fence.error();
   VkCommandBufferBeginInfo bi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  RTR_VK_CHECK(vkBeginCommandBuffer(cmd.get(), &bi));
-  record(cmd.get());
-  RTR_VK_CHECK(vkEndCommandBuffer(cmd.get()));
-  UniqueFence fence = makeFence(ctx, name + " fence");
-  VkCommandBufferSubmitInfo cbi = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  cbi.commandBuffer = cmd.get();
-  VkSubmitInfo2 si = {VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  si.commandBufferInfoCount = 1;
-  si.pCommandBufferInfos = &cbi;
-  RTR_VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &si, fence.get()));
-  RTR_VK_CHECK(vkWaitForFences(ctx.device(), 1, &fence.get(), VK_TRUE, UINT64_MAX));
+  RTR_TRY(allocTry(vkBeginCommandBuffer(cmd->get(), &bi), "vkBeginCommandBuffer", name));
+  record(cmd->get());
+  RTR_TRY(allocTry(vkEndCommandBuffer(cmd->get()), "vkEndCommandBuffer", name));
+  return submitAndWait(ctx, cmd->get(), fence->get(), name);
 }
 
 // Buffer regions of `levels` levels, each holding all layers (layer-major, tightly packed: TextureImage's
@@ -273,21 +213,6 @@ VkFormat vkFormat(TexelFormat format) {
   return VK_FORMAT_UNDEFINED;
 }
 
-const char* vkFormatName(VkFormat format) {
-  switch (format) {
-  case VK_FORMAT_R8G8B8A8_SRGB:
-    return "VK_FORMAT_R8G8B8A8_SRGB";
-  case VK_FORMAT_R8G8B8A8_UNORM:
-    return "VK_FORMAT_R8G8B8A8_UNORM";
-  case VK_FORMAT_R16G16B16A16_SFLOAT:
-    return "VK_FORMAT_R16G16B16A16_SFLOAT";
-  case VK_FORMAT_R32G32B32A32_SFLOAT:
-    return "VK_FORMAT_R32G32B32A32_SFLOAT";
-  default:
-    return "VkFormat(other)";
-  }
-}
-
 Result<Texture> uploadTexture(const Context& ctx, const TextureImage& image,
                               const TextureUploadOptions& options) {
   const std::string name = options.name.empty() ? "texture" : options.name;
@@ -311,13 +236,13 @@ Result<Texture> uploadTexture(const Context& ctx, const TextureImage& image,
   const uint32_t uploaded = options.gpuMips ? 1 : levels;
   VkDeviceSize total = 0;
   const std::vector<VkBufferImageCopy> regions = levelRegions(image, uploaded, total);
-  auto staging = makeHostBuffer(ctx, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, name + " staging");
+  auto staging = makeBuffer(ctx, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true, name + " staging");
   if (!staging) return staging.error();
   for (uint32_t i = 0; i < uploaded; ++i)
     std::memcpy(static_cast<uint8_t*>((*staging)->mapped) + regions[i].bufferOffset,
                 image.levels[i].bytes.data(), image.levels[i].bytes.size());
 
-  submitAndWait(ctx, name + " upload", [&](VkCommandBuffer cmd) {
+  RTR_TRY(recordAndWait(ctx, name + " upload", [&](VkCommandBuffer cmd) {
     // Host writes to the staging buffer are visible to the device through the submission itself.
     transition(cmd, t.image(), t.layers(),
                {0, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
@@ -332,7 +257,7 @@ Result<Texture> uploadTexture(const Context& ctx, const TextureImage& image,
                  {0, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                   VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kShaderStages,
                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
-  });
+  }));
   return t;
 }
 
@@ -347,10 +272,10 @@ Result<TextureImage> readbackTexture(const Context& ctx, const Texture& texture)
   out.cube = texture.cube();
   VkDeviceSize total = 0;
   const std::vector<VkBufferImageCopy> regions = levelRegions(out, texture.levels(), total);
-  auto buffer = makeHostBuffer(ctx, total, VK_BUFFER_USAGE_TRANSFER_DST_BIT, texture.name() + " readback");
+  auto buffer = makeBuffer(ctx, total, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, texture.name() + " readback");
   if (!buffer) return buffer.error();
 
-  submitAndWait(ctx, texture.name() + " readback", [&](VkCommandBuffer cmd) {
+  RTR_TRY(recordAndWait(ctx, texture.name() + " readback", [&](VkCommandBuffer cmd) {
     // Earlier work on the texture only read it (shader stages) after the upload's final transition.
     transition(cmd, texture.image(), texture.layers(),
                {0, texture.levels(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
@@ -374,7 +299,7 @@ Result<TextureImage> readbackTexture(const Context& ctx, const Texture& texture)
     dep.bufferMemoryBarrierCount = 1;
     dep.pBufferMemoryBarriers = &bb;
     vkCmdPipelineBarrier2(cmd, &dep);
-  });
+  }));
 
   const auto* bytes = static_cast<const uint8_t*>((*buffer)->mapped);
   for (uint32_t i = 0; i < texture.levels(); ++i) {

@@ -19,6 +19,8 @@
 // Checked before anything is created (one line "texture 'name': ..."): sizes against
 // maxImageDimension2D / maxImageDimensionCube / maxImageArrayLayers and vkGetPhysicalDeviceImageFormat-
 // Properties, the level list against the Vulkan sizes (mipSize) and byte counts, a cube's 6 square faces.
+// Running out of memory (the image, the staging buffer, the upload's command buffer) or a lost device is
+// an ErrorTier::Failed error naming the texture and its size (vk/resources.h), never an abort.
 // Limits: one VkDeviceMemory per texture (no sub-allocator); uploads wait for the queue each time;
 // not thread-safe (one queue, used by the caller's thread).
 #include "core/result.h"
@@ -33,8 +35,6 @@ namespace rtr::vk {
 // RGBA8_SRGB -> VK_FORMAT_R8G8B8A8_SRGB, RGBA8_UNORM -> _UNORM, RGBA16_SFLOAT -> R16G16B16A16_SFLOAT,
 // RGBA32_SFLOAT -> R32G32B32A32_SFLOAT.
 VkFormat vkFormat(TexelFormat format);
-// "VK_FORMAT_R8G8B8A8_SRGB" etc. for the four formats above (messages).
-const char* vkFormatName(VkFormat format);
 
 struct TextureUploadOptions {
   bool gpuMips = false; // level 0 only, then the blit chain (see above)

@@ -78,13 +78,17 @@ TEST_F(KeyboardChannel, ShaderReadsTheRowsOfTheScriptedKeys) {
   clock.width = 2;
   clock.height = 1;
   m->keyboard().update(std::vector<int>{65}, std::vector<int>{65}); // GLFW_KEY_A goes down
-  Image im = m->render(playground::inputsForFrame(clock, 0), true);
+  auto first = m->render(playground::inputsForFrame(clock, 0), true);
+  ASSERT_TRUE(first.ok()) << first.error().message;
+  Image im = *first;
   EXPECT_EQ(im.channel(0, 0, 0), 1.0f);
   EXPECT_EQ(im.channel(0, 0, 1), 1.0f);
   EXPECT_EQ(im.channel(0, 0, 2), 1.0f);
   EXPECT_EQ(im.channel(1, 0, 0), 0.0f) << "space is not down";
   m->keyboard().update(std::vector<int>{65}, {}); // held, no new press
-  im = m->render(playground::inputsForFrame(clock, 1), true);
+  auto second = m->render(playground::inputsForFrame(clock, 1), true);
+  ASSERT_TRUE(second.ok()) << second.error().message;
+  im = *second;
   EXPECT_EQ(im.channel(0, 0, 0), 1.0f);
   EXPECT_EQ(im.channel(0, 0, 1), 0.0f) << "the pressed row is refreshed on the GPU";
   EXPECT_EQ(im.channel(0, 0, 2), 1.0f);

@@ -23,7 +23,7 @@ TEST_F(Multipass, BufferFeedbackAddsOneStepPerFrame) {
   for (int y = 0; y < 2; ++y)
     for (int x = 0; x < 3; ++x) EXPECT_EQ(im.channel(x, y, 0), 37.0f / 256.0f) << x << "," << y;
   // The buffer starts from 0 again after a restart.
-  m->restart();
+  ASSERT_TRUE(m->restart().ok());
   EXPECT_EQ(run(*m, 5).channel(1, 1, 0), 5.0f / 256.0f);
 }
 
@@ -46,7 +46,7 @@ TEST_F(Multipass, EarlierBuffersAreThisFramesLaterOnesLastFrames) {
   const Image first = run(*m, 1);
   EXPECT_EQ(first.channel(0, 0, 0), 0.0f) << "A read B before B's first frame: cleared to 0";
   EXPECT_EQ(first.channel(0, 0, 1), 0.0f);
-  m->restart();
+  ASSERT_TRUE(m->restart().ok());
   const Image im = run(*m, 6); // last frame iFrame 5
   EXPECT_EQ(im.channel(1, 0, 0), 4.0f) << "A saw B of the previous frame";
   EXPECT_EQ(im.channel(1, 0, 1), 5.0f) << "the Image pass saw B of this frame";

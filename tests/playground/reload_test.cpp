@@ -37,8 +37,9 @@ class Reload : public PlaygroundVkTest {
 protected:
   // The frame's top-left pixel with the pass as it is (RGBA8).
   std::array<int, 3> pixel() {
-    rtr::Image im = pass_->render(playground::ShadertoyInputs{{4, 4, 1}}, true);
-    if (im.empty()) return {-1, -1, -1};
+    auto rendered = pass_->render(playground::ShadertoyInputs{{4, 4, 1}}, true);
+    if (!rendered || rendered->empty()) return {-1, -1, -1};
+    const rtr::Image& im = *rendered;
     return {im.u8[0], im.u8[1], im.u8[2]};
   }
   // Swaps the pass when the update succeeded (what the render thread does); false when it failed.
@@ -211,7 +212,9 @@ TEST_F(Reload, UserUniformValuesSurviveAReload) {
   auto pass = playground::ImagePass::create(
       ctx(), {4, 4, gfx::ColorFormat::RGBA8_UNORM, uniforms.blockSize()}, c2->compilation.spirv.words);
   ASSERT_TRUE(pass.ok()) << pass.error().message;
-  rtr::Image im = (*pass)->render(playground::ShadertoyInputs{{4, 4, 1}}, bytes, true);
+  auto rendered = (*pass)->render(playground::ShadertoyInputs{{4, 4, 1}}, bytes, true);
+  ASSERT_TRUE(rendered.ok()) << rendered.error().message;
+  const rtr::Image& im = *rendered;
   ASSERT_FALSE(im.empty());
   EXPECT_EQ(int(im.u8[0]), 0);
   EXPECT_EQ(int(im.u8[1]), 191);

@@ -88,12 +88,13 @@ public:
     if (!target) return target.error();
     const VkDeviceSize bytes =
         std::max<VkDeviceSize>(sizeof(ClipVertex), r.vertices.size() * sizeof(ClipVertex));
-    vk::UniqueBuffer vb =
-        vk::makeBuffer(*ctx_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, "rules vertices");
+    auto made = vk::makeBuffer(*ctx_, bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, "rules vertices");
+    if (!made) return made.error();
+    vk::UniqueBuffer vb = std::move(*made);
     if (!r.vertices.empty())
       std::memcpy(vb->mapped, r.vertices.data(), r.vertices.size() * sizeof(ClipVertex));
     const VkPipeline p = *pipeline;
-    ctx_->submitNow([&](VkCommandBuffer cmd) {
+    auto ran = ctx_->submitNow([&](VkCommandBuffer cmd) {
       target->begin(cmd, r.clearColor, r.clearDepth);
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
       const VkDeviceSize offset = 0;
@@ -102,6 +103,7 @@ public:
       target->end(cmd);
       target->recordReadback(cmd);
     });
+    if (!ran) return ran.error();
     DrawResult out;
     out.image = target->readback();
     const auto all = ctx_->messages();

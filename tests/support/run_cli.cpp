@@ -34,10 +34,15 @@ std::filesystem::path cliPath() {
 }
 
 CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds) {
+  return runCliWith("", args, timeoutSeconds);
+}
+
+CliRun runCliWith(const std::string& shellPrefix, const std::vector<std::string>& args, int timeoutSeconds) {
   static int counter = 0;
   const auto dir = testOutputDir();
   const auto base = dir / ("cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string cmd = timeoutSeconds > 0 ? "timeout -k 5 " + std::to_string(timeoutSeconds) + " " : "";
+  std::string cmd = shellPrefix;
+  cmd += timeoutSeconds > 0 ? "timeout -k 5 " + std::to_string(timeoutSeconds) + " " : "";
   cmd += quote(cliPath().string());
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " </dev/null >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err");

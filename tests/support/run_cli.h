@@ -18,6 +18,9 @@ std::filesystem::path cliPath(); // $RTR_CLI, else buildDir()/rtr
 // for runs that end on an event (a window waiting for a reload) rather than by themselves.
 // A sanitizer report on the child's stderr adds a test failure (support/sanitizer_report.h).
 CliRun runCli(const std::vector<std::string>& args, int timeoutSeconds = 0);
+// The same with `shellPrefix` put in front of the command line /bin/sh runs: environment assignments
+// ("RTR_TEST_FAIL_ALLOCATION=3 "), or limits and signal dispositions ("ulimit -f 64; trap '' XFSZ; ").
+CliRun runCliWith(const std::string& shellPrefix, const std::vector<std::string>& args, int timeoutSeconds = 0);
 
 // A fresh empty folder testOutputDir()/suite/name for one test's files.
 std::filesystem::path scratchDir(const std::string& suite, const std::string& name);

@@ -1,8 +1,8 @@
 // vk::OffscreenTarget: refuses sizes and sample counts the device cannot render with an Error naming the
 // problem, and a cleared target reads back exactly the clear colour as the target format stores it
 // (sRGB-encoded for RGBA8_SRGB, also through a 4x multisample resolve). Zero validation messages (fixture).
-#include "vk/offscreen.h"
 #include "support/vk_fixture.h"
+#include "vk/offscreen.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -63,11 +63,13 @@ Cleared clearAndRead(const Context& ctx, const OffscreenInfo& info, const glm::v
   auto t = OffscreenTarget::create(ctx, info);
   EXPECT_TRUE(t.ok()) << (t.ok() ? "" : t.error().message);
   if (!t.ok()) return {};
-  ctx.submitNow([&](VkCommandBuffer cmd) {
+  auto ran = ctx.submitNow([&](VkCommandBuffer cmd) {
     t->begin(cmd, color);
     t->end(cmd);
     t->recordReadback(cmd);
   });
+  EXPECT_TRUE(ran.ok()) << (ran.ok() ? "" : ran.error().message);
+  if (!ran.ok()) return {};
   return {t->readback(), true};
 }
 

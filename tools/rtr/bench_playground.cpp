@@ -31,6 +31,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -95,13 +96,19 @@ struct Player {
     clock.height = int(kHeight);
     clock.frames = frame + 1;
     const auto inputs = playground::inputsForFrame(clock, frame++);
-    if (!presenter) return pass->render(inputs, uniforms.pack(), readback);
-    window->pollEvents();
-    rtr::Image image = pass->render(inputs, uniforms.pack(), true);
-    if (auto shown = presenter->present(image, nullptr, false); !shown)
-      std::fprintf(stderr, "rtr bench reload: %s\n", shown.error().message.c_str());
-    return image;
+    if (presenter) window->pollEvents();
+    auto image = pass->render(inputs, uniforms.pack(), readback || presenter);
+    if (!image) {
+      if (!failure) failure = image.error();
+      return {};
+    }
+    if (presenter)
+      if (auto shown = presenter->present(*image, nullptr, false); !shown && !failure)
+        failure = shown.error();
+    return std::move(*image);
   }
+  // The first failed frame (out of memory, a lost device): the bench stops and reports it.
+  std::optional<Error> failure;
 };
 
 // The window of --window: the device gets the surface extensions, the presenter the fastest mode offered.
@@ -164,34 +171,33 @@ int runBenchReload(const BenchArgs& args) {
     return badInput("bench", "reload: give the Shadertoy shader to reload (rtr bench reload FILE)");
   if (args.reloads < 1) return badInput("bench", "--reloads must be >= 1");
   auto text = scene::json::readTextFile(args.file);
-  if (!text) return badInput("bench", text.error().message);
+  if (!text) return reportError("bench", text.error());
   auto tmp = makeTempDir();
-  if (!tmp) return badInput("bench", tmp.error().message);
+  if (!tmp) return reportError("bench", tmp.error());
   TempDir dir{*tmp};
   const fs::path watched = dir.path / fs::path(args.file).filename();
-  if (auto w = writeAtomically(watched, withMarker(*text, 5)); !w)
-    return badInput("bench", w.error().message);
+  if (auto w = writeAtomically(watched, withMarker(*text, 5)); !w) return reportError("bench", w.error());
 
   BenchWindow bw;
   if (args.window) {
     auto opened = openBenchWindow(args);
-    if (!opened) return badInput("bench", opened.error().message);
+    if (!opened) return reportError("bench", opened.error());
     bw = std::move(*opened);
   } else {
     auto ctx = vk::Context::create({args.device.device, args.device.validate, {}, {}});
-    if (!ctx) return badInput("bench", ctx.error().message);
+    if (!ctx) return reportError("bench", ctx.error());
     bw.ctx = std::move(*ctx);
   }
   const std::unique_ptr<vk::Context>* ctx = &bw.ctx;
   playground::LiveShaderOptions lo;
   lo.printToStderr = true;
   auto live = playground::LiveShader::start(playground::shadertoyBuild(watched), lo);
-  if (!live) return badInput("bench", live.error().message);
+  if (!live) return reportError("bench", live.error());
   auto first = (*live)->poll();
   if (!first || !first->ok) return badInput("bench", args.file + ": does not compile (see above)");
   Player player{**ctx, nullptr, {}, 0, bw.window.get(), bw.presenter.get()};
   if (auto s = player.swap(*first->as<playground::ShadertoyCompile>()); !s)
-    return badInput("bench", s.error().message);
+    return reportError("bench", s.error());
   for (int i = 0; i < 3; ++i) player.render(false); // warm up the pipeline
 
   // save -> pixels = save -> build done (watcher, debounce, glslang) + until the render thread looks (the
@@ -202,7 +208,7 @@ int runBenchReload(const BenchArgs& args) {
     const int n = 10 + r * 10 % 240;
     const std::string next = withMarker(*text, n);
     const Clock::time_point t0 = Clock::now();
-    if (auto w = writeAtomically(watched, next); !w) return badInput("bench", w.error().message);
+    if (auto w = writeAtomically(watched, next); !w) return reportError("bench", w.error());
     bool done = false;
     while (!done) {
       if (Clock::now() - t0 > kReloadTimeout) {
@@ -228,6 +234,7 @@ int runBenchReload(const BenchArgs& args) {
       const Clock::time_point tSwapped = Clock::now();
       const int seen = marker(player.render(true));
       const Clock::time_point t1 = Clock::now();
+      if (player.failure) return reportError("bench", *player.failure);
       if (seen != n) {
         std::fprintf(stderr, "rtr bench reload: save %d: the frame shows marker %d, expected %d\n", r + 1,
                      seen, n);
@@ -246,6 +253,7 @@ int runBenchReload(const BenchArgs& args) {
     for (int i = 0; i < 3; ++i) player.render(false);
   }
   if (bw.presenter) (void)bw.presenter->waitIdle();
+  if (player.failure) return reportError("bench", *player.failure);
   if (int rc = validationFailed("reload", **ctx); rc != kExitOk) return rc;
   int lines = 0;
   for (char c : *text) lines += c == '\n';
@@ -279,9 +287,9 @@ int runBenchPlay(const BenchArgs& args) {
     return kExitBadInput;
   }
   auto ctx = vk::Context::create({args.device.device, args.device.validate, {}, {}});
-  if (!ctx) return badInput("bench", ctx.error().message);
+  if (!ctx) return reportError("bench", ctx.error());
   Player player{**ctx, nullptr, {}, 0};
-  if (auto s = player.swap(compiled); !s) return badInput("bench", s.error().message);
+  if (auto s = player.swap(compiled); !s) return reportError("bench", s.error());
   for (int i = 0; i < args.warmup; ++i) player.render(true);
   FrameTimes withReadback, renderOnly;
   for (int i = 0; i < args.frames; ++i) {
@@ -289,6 +297,7 @@ int runBenchPlay(const BenchArgs& args) {
     withReadback.ms.push_back(timeMs([&] { player.render(true); }));
     renderOnly.ms.push_back(timeMs([&] { player.render(false); }));
   }
+  if (player.failure) return reportError("bench", *player.failure);
   if (int rc = validationFailed("play", **ctx); rc != kExitOk) return rc;
   nlohmann::json out = {
       {"bench", "play"},

@@ -112,7 +112,7 @@ int runBench(const BenchArgs& args) {
     return badInput("bench", "unknown benchmark '" + args.scene + "' (known: spheres, reload, play)");
   if (std::string problem = spheresArgsProblem(args); !problem.empty()) return badInput("bench", problem);
   auto options = rendererOptions(args.device);
-  if (!options) return badInput("bench", options.error().message);
+  if (!options) return reportError("bench", options.error());
   if (args.device.threads > 0 && options->backend != render::Backend::Cpu && !args.compareBackends)
     return badInput("bench", "--threads applies to the cpu backend (--backend cpu or --compare-backends)");
   if (args.compareBackends && options->backend != render::Backend::Vulkan)
@@ -123,7 +123,7 @@ int runBench(const BenchArgs& args) {
         "bench", "--compare-raw compares the Vulkan backend with the raw-Vulkan program: drop --backend cpu");
 
   auto renderer = render::Renderer::create(*options);
-  if (!renderer) return badInput("bench", renderer.error().message);
+  if (!renderer) return reportError("bench", renderer.error());
   if (args.device.verbose) printDevice(**renderer);
 
   const scene::Scene scene = scene::makeSpheresScene(args.n);
@@ -133,7 +133,7 @@ int runBench(const BenchArgs& args) {
   f.samples = args.samples;
   f.drawPerObject = args.variant == "draws";
   auto frame = (*renderer)->record(scene, f);
-  if (!frame) return badInput("bench", frame.error().message);
+  if (!frame) return reportError("bench", frame.error());
 
   std::unique_ptr<render::Renderer> cpu;
   std::unique_ptr<render::RecordedFrame> cpuFrame;
@@ -141,10 +141,10 @@ int runBench(const BenchArgs& args) {
     render::RendererOptions o = *options;
     o.backend = render::Backend::Cpu;
     auto r = render::Renderer::create(o);
-    if (!r) return badInput("bench", r.error().message);
+    if (!r) return reportError("bench", r.error());
     cpu = std::move(*r);
     auto cf = cpu->record(scene, f);
-    if (!cf) return badInput("bench", "cpu backend: " + cf.error().message);
+    if (!cf) return reportError("bench", cf.error().prefixed("cpu backend: "));
     cpuFrame = std::move(*cf);
   }
 

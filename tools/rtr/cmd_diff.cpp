@@ -45,20 +45,20 @@ CLI::App* addDiffCommand(CLI::App& app, DiffArgs& args) {
 
 int runDiff(const DiffArgs& args) {
   auto threshold = parseThreshold(args.fail);
-  if (!threshold) return badInput("diff", threshold.error().message);
+  if (!threshold) return reportError("diff", threshold.error());
   if (!(args.failPercent >= 0.0 && args.failPercent <= 100.0))
     return badInput("diff", "--fail-percent must be in [0, 100]");
   if (!args.output.empty())
-    if (auto ok = checkWritableImagePath(args.output); !ok) return badInput("diff", ok.error().message);
+    if (auto ok = checkWritableImagePath(args.output); !ok) return reportError("diff", ok.error());
   auto a = readImage(args.a);
-  if (!a) return badInput("diff", a.error().message);
+  if (!a) return reportError("diff", a.error());
   auto b = readImage(args.b);
-  if (!b) return badInput("diff", b.error().message);
+  if (!b) return reportError("diff", b.error());
   auto stats = compareImages(*a, *b, *threshold);
-  if (!stats) return badInput("diff", stats.error().message);
+  if (!stats) return reportError("diff", stats.error());
   if (!args.output.empty())
     if (auto w = writeImage(args.output, diffHeatmap(*a, *b, *threshold)); !w)
-      return badInput("diff", w.error().message);
+      return reportError("diff", w.error());
   const bool pass = passes(*stats, args.failPercent / 100.0);
   std::printf("%s %s\n", pass ? "PASS" : "FAIL", formatDiffStats(*stats).c_str());
   return pass ? kExitOk : kExitFailure;

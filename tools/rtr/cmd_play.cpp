@@ -88,23 +88,23 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   clock.fps = args.fps;
   if (!args.mouse.empty()) {
     auto mouse = playground::parseMouseOption(args.mouse);
-    if (!mouse) return badInput("play", mouse.error().message);
+    if (!mouse) return reportError("play", mouse.error());
     clock.mouse = *mouse;
   }
   if (!args.date.empty()) {
     auto date = playground::parseDate(args.date);
-    if (!date) return badInput("play", date.error().message);
+    if (!date) return reportError("play", date.error());
     clock.date = *date;
   }
-  if (auto ok = playground::check(clock); !ok) return badInput("play", ok.error().message);
+  if (auto ok = playground::check(clock); !ok) return reportError("play", ok.error());
   gfx::ColorFormat format = gfx::ColorFormat::RGBA8_UNORM;
   if (!gfx::parse(args.format, format))
     return badInput("play", "--format " + args.format + ": expected unorm, srgb or float");
   const bool sequence = args.output.find('%') != std::string::npos;
   if (sequence)
-    if (auto ok = checkFramePattern(args.output); !ok) return badInput("play", ok.error().message);
+    if (auto ok = checkFramePattern(args.output); !ok) return reportError("play", ok.error());
   const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
-  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
+  if (auto ok = checkWritableImagePath(firstPath); !ok) return reportError("play", ok.error());
 
   // The same load as the window's (playground/program_load.h): description, compile, channel images.
   const playground::ProgramBuild built = playground::buildProgram(args.input, mode, args.channels);
@@ -114,10 +114,10 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   uniforms.update(built.compiled);
 
   auto ctx = vk::Context::create({args.device, args.validate, {}, {}});
-  if (!ctx) return badInput("play", ctx.error().message);
+  if (!ctx) return reportError("play", ctx.error());
   auto program = playground::Multipass::create(**ctx, built.program(),
                                                {uint32_t(clock.width), uint32_t(clock.height), format});
-  if (!program) return badInput("play", program.error().message);
+  if (!program) return reportError("play", program.error());
   int rc = kExitOk;
   auto sink = [&](int frame, const Image& image) -> Result<void> {
     auto messages = (*ctx)->messages();
@@ -135,7 +135,7 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
   };
   auto run = playground::runHeadless(**program, clock, sequence, sink, uniforms.bytes());
   if (rc != kExitOk) return rc;
-  if (!run) return badInput("play", run.error().message);
+  if (!run) return reportError("play", run.error());
   return kExitOk;
 }
 
@@ -143,7 +143,7 @@ int runPlayHeadless(const PlayArgs& args, playground::PlayMode mode) {
 
 int runPlay(const PlayArgs& given) {
   auto mode = playground::detectPlayMode(given.input);
-  if (!mode) return badInput("play", mode.error().message);
+  if (!mode) return reportError("play", mode.error());
   PlayArgs args = given;
   // Shadertoy shows the Image pass's values unencoded; an effect computes linear radiance, which an sRGB
   // target encodes, as `rtr render` does.

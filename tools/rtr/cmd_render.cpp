@@ -38,11 +38,11 @@ namespace {
 // Poses the scene at `t`, renders, checks validation and writes `path`. Returns an exit code.
 int renderOne(render::Renderer& renderer, scene::Scene& scene, const render::FrameOptions& frame, float t,
               const std::string& path) {
-  if (auto posed = scene::poseAt(scene, t); !posed) return badInput("render", posed.error().message);
+  if (auto posed = scene::poseAt(scene, t); !posed) return reportError("render", posed.error());
   auto image = renderer.render(scene, frame);
-  if (!image) return badInput("render", image.error().message);
+  if (!image) return reportError("render", image.error());
   if (int rc = reportValidation("render", renderer); rc != kExitOk) return rc;
-  if (auto written = writeImage(path, *image); !written) return badInput("render", written.error().message);
+  if (auto written = writeImage(path, *image); !written) return reportError("render", written.error());
   return kExitOk;
 }
 
@@ -52,9 +52,9 @@ int runRender(const RenderArgs& args) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   auto frame = frameOptions(args.target);
-  if (!frame) return badInput("render", frame.error().message);
+  if (!frame) return reportError("render", frame.error());
   auto options = rendererOptions(args.device);
-  if (!options) return badInput("render", options.error().message);
+  if (!options) return reportError("render", options.error());
   if (args.device.threads > 0 && options->backend != render::Backend::Cpu)
     return badInput("render",
                     "--threads applies to --backend cpu (lavapipe sizes its own pool: LP_NUM_THREADS)");
@@ -64,20 +64,20 @@ int runRender(const RenderArgs& args) {
   if (sequence) {
     if (args.timeGiven) return badInput("render", "--time and --frames exclude each other");
     auto range = parseFrameRange(args.frames);
-    if (!range) return badInput("render", range.error().message);
+    if (!range) return reportError("render", range.error());
     times = std::move(*range);
-    if (auto ok = checkFramePattern(args.output); !ok) return badInput("render", ok.error().message);
+    if (auto ok = checkFramePattern(args.output); !ok) return reportError("render", ok.error());
   }
   const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
-  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("render", ok.error().message);
+  if (auto ok = checkWritableImagePath(firstPath); !ok) return reportError("render", ok.error());
 
   auto scene = scene::loadScene(args.input);
-  if (!scene) return badInput("render", scene.error().message);
+  if (!scene) return reportError("render", scene.error());
   for (const auto& w : scene->warnings) std::fprintf(stderr, "rtr render: warning: %s\n", w.c_str());
   const auto t1 = clock::now();
 
   auto renderer = render::Renderer::create(*options);
-  if (!renderer) return badInput("render", renderer.error().message);
+  if (!renderer) return reportError("render", renderer.error());
   if (args.device.verbose) printDevice(**renderer);
 
   ProgressBar progress(int(times.size()), stdout);

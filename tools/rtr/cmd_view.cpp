@@ -113,18 +113,17 @@ Result<ViewRig> openRig(const ViewArgs& args, const ViewOptions& o) {
 
 int runView(const ViewArgs& args) {
   auto options = viewOptions(args);
-  if (!options) return badInput("view", options.error().message);
+  if (!options) return reportError("view", options.error());
   auto rig = openRig(args, *options);
-  if (!rig) return badInput("view", rig.error().message);
+  if (!rig) return reportError("view", rig.error());
   app::ViewerWindow client(*rig->session, *rig->shell.presenter, args.time);
   auto end = app::runFrameLoop(rig->shell, client, options->loop);
   if (int rc = reportValidation("view", rig->shell.ctx->messages()); rc != kExitOk) return rc;
-  if (!end) return badInput("view", end.error().message);
+  if (!end) return reportError("view", end.error());
   if (args.screenshot.empty()) return kExitOk;
   const rtr::Image& shot = end->finalCapture;
   if (shot.empty()) return badInput("view", "the window closed or was minimised before the screenshot frame");
-  if (auto written = writeImage(args.screenshot, shot); !written)
-    return badInput("view", written.error().message);
+  if (auto written = writeImage(args.screenshot, shot); !written) return reportError("view", written.error());
   std::printf("wrote %s (%dx%d)\n", args.screenshot.c_str(), shot.width, shot.height);
   return kExitOk;
 }

@@ -89,6 +89,15 @@ Result<render::FrameOptions> frameOptions(const TargetArgs& args) {
   return f;
 }
 
+int exitCode(const Error& error) {
+  return error.failedRequest() ? kExitFailure : kExitBadInput;
+}
+
+int reportError(const std::string& command, const Error& error) {
+  std::fprintf(stderr, "rtr %s: %s\n", command.c_str(), error.message.c_str());
+  return exitCode(error);
+}
+
 int badInput(const std::string& command, const std::string& message) {
   std::fprintf(stderr, "rtr %s: %s\n", command.c_str(), message.c_str());
   return kExitBadInput;

@@ -1,6 +1,6 @@
 #pragma once
 // Pieces shared by the rtr subcommands: the device options, option parsing helpers, and the rule for
-// reporting errors (one line on stderr, "rtr <command>: <message>", exit code 2 for bad input).
+// reporting errors (one line on stderr, "rtr <command>: <message>", the exit code from the error's tier).
 #include "core/result.h"
 #include "gfx/pipeline_desc.h"
 #include "render/renderer.h"
@@ -16,9 +16,11 @@ class App;
 namespace rtr::cli {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure =
-    1; // the command ran but failed (validation messages, a failed comparison)
-inline constexpr int kExitBadInput = 2; // bad file, option, JSON, glTF, shader, or no usable device
+// The command ran but failed: validation messages, a failed comparison, or a valid request the device or
+// host could not satisfy (ErrorTier::Failed: out of memory, a lost device, a write that failed mid-way).
+inline constexpr int kExitFailure = 1;
+// Bad input (ErrorTier::BadInput): a bad file, option, JSON, glTF, shader, or no usable device.
+inline constexpr int kExitBadInput = 2;
 
 struct DeviceArgs {
   std::string device;
@@ -43,7 +45,11 @@ struct TargetArgs {
 void addTargetOptions(CLI::App& cmd, TargetArgs& args);
 Result<render::FrameOptions> frameOptions(const TargetArgs& args);
 
-// Prints "rtr <command>: <message>" and returns kExitBadInput.
+// The exit code of an error's tier: kExitBadInput or kExitFailure.
+int exitCode(const Error& error);
+// Prints "rtr <command>: <message>" and returns exitCode(error).
+int reportError(const std::string& command, const Error& error);
+// Prints "rtr <command>: <message>" and returns kExitBadInput (a problem the command found itself).
 int badInput(const std::string& command, const std::string& message);
 // Prints every validation message and returns kExitFailure when there is any; else kExitOk.
 int reportValidation(const std::string& command, const render::Renderer& renderer);

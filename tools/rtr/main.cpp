@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 
 int main(int argc, char** argv) {
   using namespace rtr::cli;
@@ -39,10 +40,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rtr: %s (see rtr --help)\n", e.what());
     return kExitBadInput;
   }
-  if (renderCmd->parsed()) return runRender(render);
-  if (benchCmd->parsed()) return runBench(bench);
-  if (diffCmd->parsed()) return runDiff(diff);
-  if (playCmd->parsed()) return runPlay(play);
-  if (viewCmd->parsed()) return runView(view);
+  const char* name = renderCmd->parsed()  ? "render"
+                     : benchCmd->parsed() ? "bench"
+                     : diffCmd->parsed()  ? "diff"
+                     : playCmd->parsed()  ? "play"
+                                          : "view";
+  // Host memory can run out anywhere (a CPU reference frame, an image copy, a decoder): the commands
+  // that know what was asked catch it where they can; this is the last line, still one line and exit 1.
+  try {
+    if (renderCmd->parsed()) return runRender(render);
+    if (benchCmd->parsed()) return runBench(bench);
+    if (diffCmd->parsed()) return runDiff(diff);
+    if (playCmd->parsed()) return runPlay(play);
+    if (viewCmd->parsed()) return runView(view);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "rtr %s: out of host memory (std::bad_alloc)\n", name);
+    return kExitFailure;
+  }
   return kExitBadInput;
 }

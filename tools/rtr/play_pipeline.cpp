@@ -59,7 +59,7 @@ Result<EffectSetup> effectOptions(const PlayArgs& args) {
 int loadEffect(const PlayArgs& args, EffectSetup& setup) {
   if (setup.subject.scene.empty())
     if (auto mesh = playground::builtinMesh(setup.subject.mesh); !mesh)
-      return badInput("play", mesh.error().message);
+      return reportError("play", mesh.error());
   auto check = playground::checkEffect(args.input);
   if (check && !check->ok()) {
     playground::EffectPlayer::Load failed;
@@ -67,7 +67,7 @@ int loadEffect(const PlayArgs& args, EffectSetup& setup) {
     failed.message = check->diagnostics();
     return printCompileErrors(failed, args.input);
   }
-  if (!check) return badInput("play", check.error().message);
+  if (!check) return reportError("play", check.error());
   for (const auto& s : check->stages)
     for (const auto& w : s.compilation.spirv.warnings)
       std::fprintf(stderr, "%s\n", shader::formatDiagnostic(w).c_str());
@@ -77,21 +77,21 @@ int loadEffect(const PlayArgs& args, EffectSetup& setup) {
 
 int runPlayPipeline(const PlayArgs& args) {
   auto setup = effectOptions(args);
-  if (!setup) return badInput("play", setup.error().message);
+  if (!setup) return reportError("play", setup.error());
   if (args.output.empty()) return runPlayPipelineWindow(args, *setup);
   const playground::HeadlessClock& clock = setup->clock;
   const bool sequence = args.output.find('%') != std::string::npos;
   if (sequence)
-    if (auto ok = checkFramePattern(args.output); !ok) return badInput("play", ok.error().message);
+    if (auto ok = checkFramePattern(args.output); !ok) return reportError("play", ok.error());
   const std::string firstPath = sequence ? framePath(args.output, 0) : args.output;
-  if (auto ok = checkWritableImagePath(firstPath); !ok) return badInput("play", ok.error().message);
+  if (auto ok = checkWritableImagePath(firstPath); !ok) return reportError("play", ok.error());
   if (int rc = loadEffect(args, *setup); rc != kExitOk) return rc;
 
   render::RendererOptions options;
   options.device = args.device;
   options.validate = args.validate;
   auto renderer = render::Renderer::create(options);
-  if (!renderer) return badInput("play", renderer.error().message);
+  if (!renderer) return reportError("play", renderer.error());
   playground::EffectPlayer player(**renderer, args.input, setup->subject);
   if (auto load = player.apply(std::move(*setup->check)); !load.ok) return badInput("play", load.errorLine);
 
@@ -99,10 +99,10 @@ int runPlayPipeline(const PlayArgs& args) {
   for (int i = sequence ? 0 : clock.frames - 1; i < clock.frames; ++i) {
     const double t = clock.startTime + double(i) / clock.fps;
     auto image = player.render(setup->frame, float(t));
-    if (!image) return badInput("play", image.error().message);
+    if (!image) return reportError("play", image.error());
     if (int rc = reportValidation("play", **renderer); rc != kExitOk) return rc;
     const std::string path = sequence ? framePath(args.output, i) : args.output;
-    if (auto written = writeImage(path, *image); !written) return badInput("play", written.error().message);
+    if (auto written = writeImage(path, *image); !written) return reportError("play", written.error());
     std::printf("wrote %s (%dx%d, %s, frame %d, t = %g s)\n", path.c_str(), image->width, image->height,
                 args.format.c_str(), i, t);
   }

@@ -145,16 +145,15 @@ int openEffect(const PlayArgs& args, EffectSetup& setup, EffectRig& r) {
   render::RendererOptions ro;
   ro.context = r.shell.ctx.get();
   auto renderer = render::Renderer::create(ro);
-  if (!renderer) return badInput("play", renderer.error().message);
+  if (!renderer) return reportError("play", renderer.error());
   r.renderer = std::move(*renderer);
   r.player = std::make_unique<playground::EffectPlayer>(*r.renderer, args.input, setup.subject);
   if (auto load = r.player->apply(std::move(*setup.check)); !load.ok) return badInput("play", load.errorLine);
   if (!args.screenshot.empty()) return kExitOk;
   auto watcher = playground::FileWatcher::create();
-  if (!watcher) return badInput("play", watcher.error().message);
+  if (!watcher) return reportError("play", watcher.error());
   r.watcher = std::move(*watcher);
-  if (auto ok = r.watcher->setFiles(r.player->watchedFiles()); !ok)
-    return badInput("play", ok.error().message);
+  if (auto ok = r.watcher->setFiles(r.player->watchedFiles()); !ok) return reportError("play", ok.error());
   return kExitOk;
 }
 
@@ -162,11 +161,11 @@ int openEffect(const PlayArgs& args, EffectSetup& setup, EffectRig& r) {
 
 int runPlayPipelineWindow(const PlayArgs& args, EffectSetup& setup) {
   auto options = windowOptions(args);
-  if (!options) return badInput("play", options.error().message);
+  if (!options) return reportError("play", options.error());
   if (int rc = loadEffect(args, setup); rc != kExitOk) return rc;
   EffectRig r;
   auto shell = app::openShell(options->shell);
-  if (!shell) return badInput("play", shell.error().message);
+  if (!shell) return reportError("play", shell.error());
   r.shell = std::move(*shell);
   if (int rc = openEffect(args, setup, r); rc != kExitOk) return rc;
   EffectWindow window(args, setup, r);
@@ -178,7 +177,7 @@ int runPlayPipelineWindow(const PlayArgs& args, EffectSetup& setup) {
   const rtr::Image& shown = end->finalCapture;
   const bool eightBit = window.image().type == PixelType::U8;
   if (auto ok = writeScreenshot(args.screenshot, eightBit ? shown : window.image(), window.image()); !ok)
-    return badInput("play", ok.error().message);
+    return reportError("play", ok.error());
   std::printf("wrote %s (%dx%d, %s, frame %d, t = %g s)\n", args.screenshot.c_str(), shown.width,
               shown.height, args.format.c_str(), args.frames - 1, window.shownTime());
   return kExitOk;

@@ -64,7 +64,7 @@ public:
 private:
   Result<void> ensurePass(glm::ivec2 size);
   bool pollReload();
-  void handleKeys(const platform::InputState& in);
+  Result<void> handleKeys(const platform::InputState& in);
   void updateKeyboard(const app::FrameContext& f);
   playground::ShadertoyInputs frameInputs(const app::FrameContext& f);
 
@@ -115,21 +115,22 @@ bool ProgramWindow::pollReload() {
   return true;
 }
 
-void ProgramWindow::handleKeys(const platform::InputState& in) {
-  if (in.uiWantsKeyboard) return;
+Result<void> ProgramWindow::handleKeys(const platform::InputState& in) {
+  if (in.uiWantsKeyboard) return {};
   for (int key : in.keysPressed) {
     if (key == GLFW_KEY_F6) paused_ = !paused_;
     if (key == GLFW_KEY_F5) { // iTime, iFrame and the buffers back to 0
       frame_ = 0;
       time_ = args_.time;
-      r_.pass->restart();
+      RTR_TRY(r_.pass->restart());
     }
   }
+  return {};
 }
 
 Result<bool> ProgramWindow::update(const app::FrameContext& f) {
   RTR_TRY(ensurePass(f.size));
-  if (!f.fixed) handleKeys(*f.input);
+  if (!f.fixed) RTR_TRY(handleKeys(*f.input));
   frameTime_.add(f.seconds);
   return pollReload();
 }
@@ -169,7 +170,9 @@ Result<const rtr::Image*> ProgramWindow::render(const app::FrameContext& f) {
   if (paused_ && !image_.empty()) return &image_; // the last frame again
   updateKeyboard(f);
   inputs_ = frameInputs(f);
-  image_ = r_.pass->render(inputs_, /*readback=*/true, r_.uniforms.bytes());
+  auto image = r_.pass->render(inputs_, /*readback=*/true, r_.uniforms.bytes());
+  if (!image) return image.error();
+  image_ = std::move(*image);
   ++frame_;
   time_ += f.seconds;
   return &image_;
@@ -232,7 +235,7 @@ Result<void> startLiveShader(const PlayArgs& args, ProgramRig& r) {
 int writeFinal(const PlayArgs& args, const ProgramWindow& w, const rtr::Image& shown) {
   const std::filesystem::path out = args.screenshot;
   if (auto ok = writeScreenshot(out, shown, playground::imageForFile(w.image(), out)); !ok)
-    return badInput("play", ok.error().message);
+    return reportError("play", ok.error());
   std::printf("wrote %s (%dx%d, %s, frame %d, iTime = %g s)\n", args.screenshot.c_str(), shown.width,
               shown.height, args.format.c_str(), w.inputs().frame, double(w.inputs().time));
   return kExitOk;
@@ -242,9 +245,9 @@ int writeFinal(const PlayArgs& args, const ProgramWindow& w, const rtr::Image& s
 
 int runPlayWindow(const PlayArgs& args) {
   ProgramRig r;
-  if (auto ok = configure(args, r); !ok) return badInput("play", ok.error().message);
+  if (auto ok = configure(args, r); !ok) return reportError("play", ok.error());
   auto options = windowOptions(args);
-  if (!options) return badInput("play", options.error().message);
+  if (!options) return reportError("play", options.error());
   const bool fixed = !args.screenshot.empty();
   auto first =
       std::make_shared<playground::ProgramBuild>(playground::buildProgram(args.input, r.mode, args.channels));
@@ -253,10 +256,10 @@ int runPlayWindow(const PlayArgs& args) {
   r.good = first;
   r.uniforms.update(first->compiled);
   auto shell = app::openShell(options->shell);
-  if (!shell) return badInput("play", shell.error().message);
+  if (!shell) return reportError("play", shell.error());
   r.shell = std::move(*shell);
   if (!fixed)
-    if (auto ok = startLiveShader(args, r); !ok) return badInput("play", ok.error().message);
+    if (auto ok = startLiveShader(args, r); !ok) return reportError("play", ok.error());
   ProgramWindow window(args, r);
   auto end = app::runFrameLoop(r.shell, window, options->loop);
   if (int rc = loopResult(*r.shell.ctx, end, fixed); rc != kExitOk || !fixed) return rc;

@@ -67,7 +67,7 @@ int printBuildErrors(const playground::ProgramBuild& b, const std::string& input
 
 int loopResult(const vk::Context& ctx, const Result<app::LoopEnd>& end, bool fixed) {
   if (int rc = reportValidation("play", ctx.messages()); rc != kExitOk) return rc;
-  if (!end) return badInput("play", end.error().message);
+  if (!end) return reportError("play", end.error());
   if (fixed && end->finalCapture.empty())
     return badInput("play", "the window closed or was minimised before the screenshot frame");
   return kExitOk;
