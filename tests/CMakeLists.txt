@@ -10,6 +10,8 @@ set(RTR_TEST_ENV
     "RTR_CLI=${CMAKE_BINARY_DIR}/rtr")
 # Suites with more tests than this are split into parts (round robin) so that no entry holds the run up.
 set(RTR_TESTS_PER_ENTRY 24 CACHE STRING "Largest number of tests one ctest entry runs")
+# Suites of a few tests that each take many seconds (each runs rtr tens of times): one entry per test.
+set(RTR_TEST_SPLIT_SUITES AllocationFailure)
 
 # Headers every test file includes, compiled once per test executable.
 set(RTR_TEST_PCH <gtest/gtest.h> <filesystem> <string> <vector> <memory> <optional> <functional> <map>)
@@ -47,6 +49,7 @@ function(rtr_add_test_folder folder)
     COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${target}> -D PREFIX=${folder} -D OUT=${entries}
             -D ENV_FILE=${RTR_TEST_ENV_FILE} -D MAX_PER_ENTRY=${RTR_TESTS_PER_ENTRY}
             -D JUNIT_DIR=${CMAKE_BINARY_DIR}/test-output/junit -D COSTS=${CMAKE_CURRENT_SOURCE_DIR}/cmake/costs.txt
+            "-DSPLIT_SUITES=${RTR_TEST_SPLIT_SUITES}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/discover_suites.cmake
     VERBATIM)
   # ctest reads the entries of every built executable; one that is not built yet is a failing entry that says so.

@@ -4,10 +4,11 @@
 #
 # Run after each link of the executable (tests/CMakeLists.txt, POST_BUILD):
 #   cmake -D EXE=<exe> -D PREFIX=<folder> -D OUT=<file.cmake> -D ENV_FILE=<file> -D MAX_PER_ENTRY=<n>
-#         -D JUNIT_DIR=<dir> [-D COSTS=<file>] -P discover_suites.cmake
+#         -D JUNIT_DIR=<dir> [-D COSTS=<file>] [-D SPLIT_SUITES=<a;b>] -P discover_suites.cmake
 # Entry names: "<folder>.<Suite>" or "<folder>.<Suite>.part<k>"; a failure shows the gtest names of the
 # failing tests in ctest's output (--output-on-failure) and in the JUnit XML each entry writes to
 # JUNIT_DIR/<entry>.xml.
+# SPLIT_SUITES (optional, a ;-list) names suites of a few long tests that get one entry per test.
 # COSTS (optional) lists "<entry> <seconds>" lines: ctest starts expensive entries first, so the two
 # cores stay busy to the end even on a first run that has no CTestCostData yet.
 cmake_minimum_required(VERSION 3.25)
@@ -63,7 +64,9 @@ foreach(suite IN LISTS suites)
   if(count EQUAL 0)
     continue()
   endif()
-  if(count LESS_EQUAL MAX_PER_ENTRY)
+  if(suite IN_LIST SPLIT_SUITES)
+    set(parts ${count}) # a suite of a few long tests: one entry per test
+  elseif(count LESS_EQUAL MAX_PER_ENTRY)
     set(parts 1)
   else()
     math(EXPR parts "(${count} + ${MAX_PER_ENTRY} - 1) / ${MAX_PER_ENTRY}")
