@@ -1,5 +1,6 @@
 #include "core/exr_check.h"
 
+#include "core/byte_source.h"
 #include "core/one_line.h"
 
 #include <cstring>
@@ -14,11 +15,7 @@ constexpr uint8_t kMagic[4] = {0x76, 0x2f, 0x31, 0x01};
 constexpr uint32_t kMultipartFlag = 0x1000;
 constexpr size_t kMaxName = 256; // long names are at most 255 characters
 
-struct Source {
-  uint64_t size = 0;
-  const char* noun = "the data";
-  std::function<bool(uint64_t offset, size_t n, uint8_t* out)> read;
-};
+using Source = ByteSource;
 
 Error exrError(const std::string& why) {
   return makeError("OpenEXR header: " + why);
@@ -105,33 +102,15 @@ bool isExr(const uint8_t* bytes, size_t size) {
 }
 
 Result<ExrHeader> checkExr(const uint8_t* bytes, size_t size) {
-  Source src;
-  src.size = size;
-  src.read = [&](uint64_t offset, size_t n, uint8_t* out) {
-    if (offset + n > size) return false;
-    std::memcpy(out, bytes + offset, n);
-    return true;
-  };
-  return walk(src);
+  return walk(memorySource(bytes, size));
 }
 
 Result<ExrFileCheck> checkExrFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return makeError("cannot read the file");
-  const std::streamoff size = in.tellg();
-  if (size < 0) return makeError("cannot read the file");
+  auto src = fileSource(path);
+  RTR_TRY(src);
   uint8_t magic[4];
-  in.seekg(0);
-  if (size < 4 || !in.read(reinterpret_cast<char*>(magic), 4) || !isExr(magic, 4)) return ExrFileCheck{};
-  Source src;
-  src.size = uint64_t(size);
-  src.noun = "the file";
-  src.read = [&](uint64_t offset, size_t n, uint8_t* out) {
-    in.clear();
-    in.seekg(std::streamoff(offset));
-    return bool(in.read(reinterpret_cast<char*>(out), std::streamsize(n)));
-  };
-  auto header = walk(src);
+  if (src->size < 4 || !src->read(0, 4, magic) || !isExr(magic, 4)) return ExrFileCheck{};
+  auto header = walk(*src);
   RTR_TRY(header);
   return ExrFileCheck{true, *header};
 }

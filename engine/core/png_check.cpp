@@ -2,6 +2,8 @@
 // through a small source interface so that a file is read in pieces and memory is read in place.
 #include "core/png_check.h"
 
+#include "core/byte_source.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -42,11 +44,7 @@ uint32_t be32(const uint8_t* b) {
 }
 
 // The bytes being checked: `read` copies n bytes at `offset` (inside [0, size)) or returns false.
-struct Source {
-  uint64_t size = 0;
-  const char* noun = "the data"; // "the data" or "the file", for the messages
-  std::function<bool(uint64_t offset, size_t n, uint8_t* out)> read;
-};
+using Source = ByteSource;
 
 std::string hex32(uint32_t v) {
   char s[16];
@@ -252,36 +250,15 @@ bool isPng(const uint8_t* bytes, size_t size) {
 }
 
 Result<PngHeader> checkPng(const uint8_t* bytes, size_t size) {
-  Source src;
-  src.size = bytes ? size : 0;
-  src.read = [&](uint64_t offset, size_t n, uint8_t* out) {
-    if (offset > src.size || n > src.size - offset) return false;
-    std::copy(bytes + offset, bytes + offset + n, out);
-    return true;
-  };
-  return walk(src);
+  return walk(memorySource(bytes, size));
 }
 
 Result<PngFileCheck> checkPngFile(const std::filesystem::path& path) {
-  errno = 0;
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in)
-    return makeError(std::string("cannot read the file") +
-                     (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
-  const std::streamoff size = in.tellg();
-  if (size < 0) return makeError("cannot read the file");
+  auto src = fileSource(path);
+  RTR_TRY(src);
   uint8_t sig[8];
-  in.seekg(0);
-  if (size < 8 || !in.read(reinterpret_cast<char*>(sig), 8) || !isPng(sig, 8)) return PngFileCheck{};
-  Source src;
-  src.size = uint64_t(size);
-  src.noun = "the file";
-  src.read = [&](uint64_t offset, size_t n, uint8_t* out) {
-    in.clear();
-    in.seekg(std::streamoff(offset));
-    return bool(in.read(reinterpret_cast<char*>(out), std::streamsize(n)));
-  };
-  auto header = walk(src);
+  if (src->size < 8 || !src->read(0, 8, sig) || !isPng(sig, 8)) return PngFileCheck{};
+  auto header = walk(*src);
   RTR_TRY(header);
   return PngFileCheck{true, *header};
 }
